@@ -1,0 +1,812 @@
+//! The C ABI shell: every fmi2 function of the standard's headers, exported.
+//!
+//! Each entry point checks its pointers, turns them into slices and strings, calls the
+//! instance through [`with_instance`] and returns a status. [`with_instance`] is the one
+//! place where errors become fmi2Status values and log lines, and where panics stop:
+//! nothing unwinds into the master.
+
+use std::any::Any;
+use std::collections::BTreeSet;
+use std::ffi::{c_char, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::Mutex;
+
+use fmi_sys::fmi2 as sys;
+
+use super::instance::{Slave, StatusKind, StatusValue};
+use super::logger::{Category, Logger};
+use super::{FmiError, FmiResult, Status};
+
+/// An instance as the master holds it: the `fmi2Component` points at one of these.
+struct Component {
+    slave: Box<dyn Slave>,
+}
+
+/// A saved FMU state as the master holds it (`fmi2FMUstate`).
+struct SavedState {
+    state: Box<dyn Any + Send>,
+}
+
+/// Addresses of live components and saved states. A pointer that is not here (freed,
+/// never ours, or garbage) is refused before it is dereferenced.
+static LIVE_COMPONENTS: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
+static LIVE_STATES: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
+
+fn registry(set: &'static Mutex<BTreeSet<usize>>) -> std::sync::MutexGuard<'static, BTreeSet<usize>> {
+    // A panic never happens while the lock is held, but do not let one poison the FMU.
+    set.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+const fn status(s: Status) -> sys::fmi2Status {
+    s as sys::fmi2Status
+}
+
+fn panic_message(payload: &(dyn Any + Send)) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
+}
+
+/// Runs `f` on the instance behind `c`: refuses unknown pointers, logs the error of a
+/// failed call under its status category, and turns a panic into fmi2Error with the
+/// instance marked unusable (only fmi2Reset and fmi2FreeInstance remain).
+fn with_instance(
+    c: sys::fmi2Component,
+    function: &str,
+    f: impl FnOnce(&mut dyn Slave) -> FmiResult,
+) -> sys::fmi2Status {
+    if c.is_null() || !registry(&LIVE_COMPONENTS).contains(&(c as usize)) {
+        // No instance, so no logger to tell: the status is all the master gets.
+        return status(Status::Error);
+    }
+    // SAFETY: `c` is registered, so it is a live `Box<Component>` made by fmi2Instantiate,
+    // and the FMI threading rules give this call exclusive use of it.
+    let component = unsafe { &mut *(c as *mut Component) };
+    let slave = component.slave.as_mut();
+    match catch_unwind(AssertUnwindSafe(|| f(&mut *slave))) {
+        Ok(Ok(s)) => status(s),
+        Ok(Err(FmiError { status: s, message })) => {
+            slave
+                .logger()
+                .log(s, Category::for_status(s), &format!("{function}: {message}"));
+            status(s)
+        }
+        Err(payload) => {
+            let message = panic_message(payload.as_ref());
+            slave.poison();
+            slave.logger().log(
+                Status::Error,
+                Category::StatusError,
+                &format!("{function}: internal error ({message}); the instance must be reset or freed"),
+            );
+            status(Status::Error)
+        }
+    }
+}
+
+fn fail(message: impl Into<String>) -> FmiError {
+    FmiError::new(Status::Error, message)
+}
+
+/// A slice from a C array of `n` elements; `n = 0` accepts a null pointer.
+///
+/// # Safety
+/// If non-null, `ptr` must point at `n` valid elements.
+unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> FmiResult<&'a [T]> {
+    if n == 0 {
+        Ok(&[])
+    } else if ptr.is_null() {
+        Err(fail(format!("{what} is a null pointer with {n} elements")))
+    } else {
+        Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
+    }
+}
+
+/// # Safety
+/// As [`slice`], for writable memory.
+unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> FmiResult<&'a mut [T]> {
+    if n == 0 {
+        Ok(&mut [])
+    } else if ptr.is_null() {
+        Err(fail(format!("{what} is a null pointer with {n} elements")))
+    } else {
+        Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
+    }
+}
+
+/// # Safety
+/// If non-null, `ptr` must be a NUL-terminated string.
+unsafe fn string<'a>(ptr: *const c_char, what: &str) -> FmiResult<&'a str> {
+    if ptr.is_null() {
+        return Err(fail(format!("{what} is a null pointer")));
+    }
+    unsafe { CStr::from_ptr(ptr) }
+        .to_str()
+        .map_err(|_| fail(format!("{what} is not valid UTF-8")))
+}
+
+// ---------------------------------------------------------------------------------------
+// Inquiry, creation and destruction
+
+static TYPES_PLATFORM: &CStr = c"default";
+static VERSION: &CStr = c"2.0";
+
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    TYPES_PLATFORM.as_ptr()
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    VERSION.as_ptr()
+}
+
+/// # Safety
+/// Pointers as in the FMI 2.0 standard; null pointers are refused.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instance_name: sys::fmi2String,
+    fmu_type: sys::fmi2Type,
+    guid: sys::fmi2String,
+    _fmu_resource_location: sys::fmi2String,
+    functions: *const sys::fmi2CallbackFunctions,
+    _visible: sys::fmi2Boolean,
+    logging_on: sys::fmi2Boolean,
+) -> sys::fmi2Component {
+    let result = catch_unwind(|| {
+        if functions.is_null() {
+            return std::ptr::null_mut();
+        }
+        // SAFETY: non-null, and the standard makes it point at the callback struct.
+        let callbacks = unsafe { &*functions };
+        let name = unsafe { string(instance_name, "instanceName") };
+        let logger = Logger::new(
+            callbacks.logger,
+            callbacks.componentEnvironment,
+            name.as_deref().unwrap_or("?"),
+            logging_on != 0,
+        );
+        let refuse = |why: String| {
+            logger.log(Status::Error, Category::StatusError, &format!("fmi2Instantiate: {why}"));
+            std::ptr::null_mut()
+        };
+        if let Err(e) = name {
+            return refuse(e.message);
+        }
+        if fmu_type != sys::fmi2Type_fmi2CoSimulation {
+            return refuse("this FMU supports co-simulation only (fmuType = fmi2CoSimulation)".into());
+        }
+        let guid = match unsafe { string(guid, "fmuGUID") } {
+            Ok(g) => g,
+            Err(e) => return refuse(e.message),
+        };
+        let Some(entry) = crate::models::catalogue()
+            .into_iter()
+            .find(|entry| (entry.info)().guid == guid)
+        else {
+            return refuse(format!(
+                "GUID {guid} matches none of this library's models; the modelDescription.xml does not belong to this binary"
+            ));
+        };
+        let component = Box::into_raw(Box::new(Component {
+            slave: (entry.create)(logger),
+        }));
+        registry(&LIVE_COMPONENTS).insert(component as usize);
+        component as sys::fmi2Component
+    });
+    result.unwrap_or(std::ptr::null_mut())
+}
+
+/// # Safety
+/// `c` must be null or a component from fmi2Instantiate; anything else is ignored.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: sys::fmi2Component) {
+    let removed = !c.is_null() && registry(&LIVE_COMPONENTS).remove(&(c as usize));
+    if removed {
+        // SAFETY: it was registered, so it came from Box::into_raw and is freed once.
+        let component = unsafe { Box::from_raw(c as *mut Component) };
+        let _ = catch_unwind(AssertUnwindSafe(move || drop(component)));
+    }
+}
+
+/// # Safety
+/// Pointers as in the FMI 2.0 standard.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: sys::fmi2Component,
+    logging_on: sys::fmi2Boolean,
+    n_categories: usize,
+    categories: *const sys::fmi2String,
+) -> sys::fmi2Status {
+    with_instance(c, "fmi2SetDebugLogging", |s| {
+        let pointers = unsafe { slice(categories, n_categories, "categories")? };
+        let names = pointers
+            .iter()
+            .map(|&p| unsafe { string(p, "category") })
+            .collect::<FmiResult<Vec<_>>>()?;
+        s.set_debug_logging(logging_on != 0, &names)
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// Initialization, termination, reset
+
+#[no_mangle]
+pub extern "C" fn fmi2SetupExperiment(
+    c: sys::fmi2Component,
+    tolerance_defined: sys::fmi2Boolean,
+    tolerance: sys::fmi2Real,
+    start_time: sys::fmi2Real,
+    stop_time_defined: sys::fmi2Boolean,
+    stop_time: sys::fmi2Real,
+) -> sys::fmi2Status {
+    with_instance(c, "fmi2SetupExperiment", |s| {
+        s.setup_experiment(
+            (tolerance_defined != 0).then_some(tolerance),
+            start_time,
+            (stop_time_defined != 0).then_some(stop_time),
+        )
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2EnterInitializationMode(c: sys::fmi2Component) -> sys::fmi2Status {
+    with_instance(c, "fmi2EnterInitializationMode", |s| s.enter_initialization_mode())
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2ExitInitializationMode(c: sys::fmi2Component) -> sys::fmi2Status {
+    with_instance(c, "fmi2ExitInitializationMode", |s| s.exit_initialization_mode())
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2Terminate(c: sys::fmi2Component) -> sys::fmi2Status {
+    with_instance(c, "fmi2Terminate", |s| s.terminate())
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2Reset(c: sys::fmi2Component) -> sys::fmi2Status {
+    with_instance(c, "fmi2Reset", |s| s.reset())
+}
+
+// ---------------------------------------------------------------------------------------
+// Getting and setting variable values
+
+/// # Safety
+/// `vr` and `value` must point at `nvr` elements (or be null with `nvr = 0`).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: sys::fmi2Component,
+    vr: *const sys::fmi2ValueReference,
+    nvr: usize,
+    value: *mut sys::fmi2Real,
+) -> sys::fmi2Status {
+    with_instance(c, "fmi2GetReal", |s| {
+        let vrs = unsafe { slice(vr, nvr, "vr")? };
+        let out = unsafe { slice_mut(value, nvr, "value")? };
+        s.get_real(vrs, out)
+    })
+}
+
+/// # Safety
+/// As [`fmi2GetReal`].
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: sys::fmi2Component,
+    vr: *const sys::fmi2ValueReference,
+    nvr: usize,
+    value: *mut sys::fmi2Integer,
+) -> sys::fmi2Status {
+    with_instance(c, "fmi2GetInteger", |s| {
+        let vrs = unsafe { slice(vr, nvr, "vr")? };
+        let out = unsafe { slice_mut(value, nvr, "value")? };
+        s.get_integer(vrs, out)
+    })
+}
+
+/// # Safety
+/// As [`fmi2GetReal`].
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: sys::fmi2Component,
+    vr: *const sys::fmi2ValueReference,
+    nvr: usize,
+    value: *mut sys::fmi2Boolean,
+) -> sys::fmi2Status {
+    with_instance(c, "fmi2GetBoolean", |s| {
+        let vrs = unsafe { slice(vr, nvr, "vr")? };
+        let out = unsafe { slice_mut(value, nvr, "value")? };
+        s.get_boolean(vrs, out)
+    })
+}
+
+/// # Safety
+/// As [`fmi2GetReal`].
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    c: sys::fmi2Component,
+    vr: *const sys::fmi2ValueReference,
+    nvr: usize,
+    value: *mut sys::fmi2String,
+) -> sys::fmi2Status {
+    with_instance(c, "fmi2GetString", |s| {
+        let vrs = unsafe { slice(vr, nvr, "vr")? };
+        unsafe { slice_mut(value, nvr, "value")? };
+        s.check_string_access(vrs, false)
+    })
+}
+
+/// # Safety
+/// As [`fmi2GetReal`].
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: sys::fmi2Component,
+    vr: *const sys::fmi2ValueReference,
+    nvr: usize,
+    value: *const sys::fmi2Real,
+) -> sys::fmi2Status {
+    with_instance(c, "fmi2SetReal", |s| {
+        let vrs = unsafe { slice(vr, nvr, "vr")? };
+        let values = unsafe { slice(value, nvr, "value")? };
+        s.set_real(vrs, values)
+    })
+}
+
+/// # Safety
+/// As [`fmi2GetReal`].
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: sys::fmi2Component,
+    vr: *const sys::fmi2ValueReference,
+    nvr: usize,
+    value: *const sys::fmi2Integer,
+) -> sys::fmi2Status {
+    with_instance(c, "fmi2SetInteger", |s| {
+        let vrs = unsafe { slice(vr, nvr, "vr")? };
+        let values = unsafe { slice(value, nvr, "value")? };
+        s.set_integer(vrs, values)
+    })
+}
+
+/// # Safety
+/// As [`fmi2GetReal`].
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: sys::fmi2Component,
+    vr: *const sys::fmi2ValueReference,
+    nvr: usize,
+    value: *const sys::fmi2Boolean,
+) -> sys::fmi2Status {
+    with_instance(c, "fmi2SetBoolean", |s| {
+        let vrs = unsafe { slice(vr, nvr, "vr")? };
+        let values = unsafe { slice(value, nvr, "value")? };
+        s.set_boolean(vrs, values)
+    })
+}
+
+/// # Safety
+/// As [`fmi2GetReal`].
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(
+    c: sys::fmi2Component,
+    vr: *const sys::fmi2ValueReference,
+    nvr: usize,
+    value: *const sys::fmi2String,
+) -> sys::fmi2Status {
+    with_instance(c, "fmi2SetString", |s| {
+        let vrs = unsafe { slice(vr, nvr, "vr")? };
+        unsafe { slice(value, nvr, "value")? };
+        s.check_string_access(vrs, true)
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// FMU state
+
+/// # Safety
+/// `state` must point at writable storage for one `fmi2FMUstate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    c: sys::fmi2Component,
+    state: *mut sys::fmi2FMUstate,
+) -> sys::fmi2Status {
+    with_instance(c, "fmi2GetFMUstate", |s| {
+        if state.is_null() {
+            return Err(fail("FMUstate is a null pointer"));
+        }
+        let snapshot = s.get_fmu_state()?;
+        // SAFETY: checked non-null; the master provides the storage.
+        let existing = unsafe { *state };
+        let mut live = registry(&LIVE_STATES);
+        if !existing.is_null() && live.contains(&(existing as usize)) {
+            // The standard lets a master pass a previous state to be overwritten.
+            unsafe { (*(existing as *mut SavedState)).state = snapshot };
+        } else {
+            let saved = Box::into_raw(Box::new(SavedState { state: snapshot }));
+            live.insert(saved as usize);
+            unsafe { *state = saved as sys::fmi2FMUstate };
+        }
+        Ok(Status::Ok)
+    })
+}
+
+/// # Safety
+/// `state` must be a state from fmi2GetFMUstate; others are refused.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(
+    c: sys::fmi2Component,
+    state: sys::fmi2FMUstate,
+) -> sys::fmi2Status {
+    with_instance(c, "fmi2SetFMUstate", |s| {
+        if state.is_null() || !registry(&LIVE_STATES).contains(&(state as usize)) {
+            return Err(fail("FMUstate is not a state returned by fmi2GetFMUstate (or was freed)"));
+        }
+        // SAFETY: registered, so a live SavedState.
+        let saved = unsafe { &*(state as *const SavedState) };
+        s.set_fmu_state(saved.state.as_ref())
+    })
+}
+
+/// # Safety
+/// `state` must point at a state from fmi2GetFMUstate or at null.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: sys::fmi2Component,
+    state: *mut sys::fmi2FMUstate,
+) -> sys::fmi2Status {
+    with_instance(c, "fmi2FreeFMUstate", |s| {
+        s.fmu_state_allowed("fmi2FreeFMUstate")?;
+        if state.is_null() {
+            return Err(fail("FMUstate is a null pointer"));
+        }
+        let saved = unsafe { *state };
+        if saved.is_null() {
+            return Ok(Status::Ok);
+        }
+        if !registry(&LIVE_STATES).remove(&(saved as usize)) {
+            return Err(fail("FMUstate is not a state returned by fmi2GetFMUstate (or was freed already)"));
+        }
+        // SAFETY: it was registered, so it came from Box::into_raw and is freed once.
+        drop(unsafe { Box::from_raw(saved as *mut SavedState) });
+        unsafe { *state = std::ptr::null_mut() };
+        Ok(Status::Ok)
+    })
+}
+
+fn unsupported(c: sys::fmi2Component, function: &str, why: &str) -> sys::fmi2Status {
+    with_instance(c, function, |_| Err(fail(why.to_string())))
+}
+
+const NO_SERIALIZATION: &str = "this FMU does not serialize its state (canSerializeFMUstate = false)";
+
+#[no_mangle]
+pub extern "C" fn fmi2SerializedFMUstateSize(
+    c: sys::fmi2Component,
+    _state: sys::fmi2FMUstate,
+    _size: *mut usize,
+) -> sys::fmi2Status {
+    unsupported(c, "fmi2SerializedFMUstateSize", NO_SERIALIZATION)
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2SerializeFMUstate(
+    c: sys::fmi2Component,
+    _state: sys::fmi2FMUstate,
+    _bytes: *mut sys::fmi2Byte,
+    _size: usize,
+) -> sys::fmi2Status {
+    unsupported(c, "fmi2SerializeFMUstate", NO_SERIALIZATION)
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2DeSerializeFMUstate(
+    c: sys::fmi2Component,
+    _bytes: *const sys::fmi2Byte,
+    _size: usize,
+    _state: *mut sys::fmi2FMUstate,
+) -> sys::fmi2Status {
+    unsupported(c, "fmi2DeSerializeFMUstate", NO_SERIALIZATION)
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetDirectionalDerivative(
+    c: sys::fmi2Component,
+    _v_unknown: *const sys::fmi2ValueReference,
+    _n_unknown: usize,
+    _v_known: *const sys::fmi2ValueReference,
+    _n_known: usize,
+    _dv_known: *const sys::fmi2Real,
+    _dv_unknown: *mut sys::fmi2Real,
+) -> sys::fmi2Status {
+    unsupported(
+        c,
+        "fmi2GetDirectionalDerivative",
+        "directional derivatives are not provided (providesDirectionalDerivative = false)",
+    )
+}
+
+// ---------------------------------------------------------------------------------------
+// Co-simulation
+
+#[no_mangle]
+pub extern "C" fn fmi2SetRealInputDerivatives(
+    c: sys::fmi2Component,
+    _vr: *const sys::fmi2ValueReference,
+    _nvr: usize,
+    _order: *const sys::fmi2Integer,
+    _value: *const sys::fmi2Real,
+) -> sys::fmi2Status {
+    unsupported(
+        c,
+        "fmi2SetRealInputDerivatives",
+        "inputs are held constant over a step (canInterpolateInputs = false)",
+    )
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetRealOutputDerivatives(
+    c: sys::fmi2Component,
+    _vr: *const sys::fmi2ValueReference,
+    _nvr: usize,
+    _order: *const sys::fmi2Integer,
+    _value: *mut sys::fmi2Real,
+) -> sys::fmi2Status {
+    unsupported(
+        c,
+        "fmi2GetRealOutputDerivatives",
+        "output derivatives are not provided (maxOutputDerivativeOrder = 0)",
+    )
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2DoStep(
+    c: sys::fmi2Component,
+    current_communication_point: sys::fmi2Real,
+    communication_step_size: sys::fmi2Real,
+    _no_set_fmu_state_prior_to_current_point: sys::fmi2Boolean,
+) -> sys::fmi2Status {
+    with_instance(c, "fmi2DoStep", |s| {
+        s.do_step(current_communication_point, communication_step_size)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2CancelStep(c: sys::fmi2Component) -> sys::fmi2Status {
+    with_instance(c, "fmi2CancelStep", |s| s.cancel_step())
+}
+
+fn status_kind(kind: sys::fmi2StatusKind) -> FmiResult<StatusKind> {
+    match kind {
+        sys::fmi2StatusKind_fmi2DoStepStatus => Ok(StatusKind::DoStepStatus),
+        sys::fmi2StatusKind_fmi2PendingStatus => Ok(StatusKind::PendingStatus),
+        sys::fmi2StatusKind_fmi2LastSuccessfulTime => Ok(StatusKind::LastSuccessfulTime),
+        sys::fmi2StatusKind_fmi2Terminated => Ok(StatusKind::Terminated),
+        other => Err(fail(format!("unknown fmi2StatusKind {other}"))),
+    }
+}
+
+/// Shared body of the fmi2Get*Status functions: `store` writes the answer if it has the
+/// type the function returns.
+fn query_status(
+    c: sys::fmi2Component,
+    function: &str,
+    kind: sys::fmi2StatusKind,
+    out_is_null: bool,
+    store: impl FnOnce(StatusValue) -> bool,
+) -> sys::fmi2Status {
+    with_instance(c, function, |s| {
+        if out_is_null {
+            return Err(fail("value is a null pointer"));
+        }
+        let kind = status_kind(kind)?;
+        let answer = s.status(kind)?;
+        if store(answer) {
+            Ok(Status::Ok)
+        } else {
+            Err(fail(format!("{kind:?} is not available through {function}")))
+        }
+    })
+}
+
+/// # Safety
+/// `value` must point at writable storage.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: sys::fmi2Component,
+    kind: sys::fmi2StatusKind,
+    value: *mut sys::fmi2Status,
+) -> sys::fmi2Status {
+    query_status(c, "fmi2GetStatus", kind, value.is_null(), |v| match v {
+        StatusValue::Status(s) => {
+            unsafe { *value = status(s) };
+            true
+        }
+        _ => false,
+    })
+}
+
+/// # Safety
+/// `value` must point at writable storage.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: sys::fmi2Component,
+    kind: sys::fmi2StatusKind,
+    value: *mut sys::fmi2Real,
+) -> sys::fmi2Status {
+    query_status(c, "fmi2GetRealStatus", kind, value.is_null(), |v| match v {
+        StatusValue::Real(x) => {
+            unsafe { *value = x };
+            true
+        }
+        _ => false,
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetIntegerStatus(
+    c: sys::fmi2Component,
+    kind: sys::fmi2StatusKind,
+    value: *mut sys::fmi2Integer,
+) -> sys::fmi2Status {
+    query_status(c, "fmi2GetIntegerStatus", kind, value.is_null(), |_| false)
+}
+
+/// # Safety
+/// `value` must point at writable storage.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: sys::fmi2Component,
+    kind: sys::fmi2StatusKind,
+    value: *mut sys::fmi2Boolean,
+) -> sys::fmi2Status {
+    query_status(c, "fmi2GetBooleanStatus", kind, value.is_null(), |v| match v {
+        StatusValue::Boolean(b) => {
+            unsafe { *value = b as sys::fmi2Boolean };
+            true
+        }
+        _ => false,
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetStringStatus(
+    c: sys::fmi2Component,
+    kind: sys::fmi2StatusKind,
+    value: *mut sys::fmi2String,
+) -> sys::fmi2Status {
+    query_status(c, "fmi2GetStringStatus", kind, value.is_null(), |_| false)
+}
+
+// ---------------------------------------------------------------------------------------
+// Model exchange: not offered by these FMUs, exported so that every symbol of the
+// standard's header resolves.
+
+const CS_ONLY: &str = "this FMU is co-simulation only; model-exchange functions are not available";
+
+#[no_mangle]
+pub extern "C" fn fmi2EnterEventMode(c: sys::fmi2Component) -> sys::fmi2Status {
+    unsupported(c, "fmi2EnterEventMode", CS_ONLY)
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2NewDiscreteStates(
+    c: sys::fmi2Component,
+    _event_info: *mut sys::fmi2EventInfo,
+) -> sys::fmi2Status {
+    unsupported(c, "fmi2NewDiscreteStates", CS_ONLY)
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2EnterContinuousTimeMode(c: sys::fmi2Component) -> sys::fmi2Status {
+    unsupported(c, "fmi2EnterContinuousTimeMode", CS_ONLY)
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2CompletedIntegratorStep(
+    c: sys::fmi2Component,
+    _no_set_fmu_state_prior: sys::fmi2Boolean,
+    _enter_event_mode: *mut sys::fmi2Boolean,
+    _terminate_simulation: *mut sys::fmi2Boolean,
+) -> sys::fmi2Status {
+    unsupported(c, "fmi2CompletedIntegratorStep", CS_ONLY)
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2SetTime(c: sys::fmi2Component, _time: sys::fmi2Real) -> sys::fmi2Status {
+    unsupported(c, "fmi2SetTime", CS_ONLY)
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2SetContinuousStates(
+    c: sys::fmi2Component,
+    _x: *const sys::fmi2Real,
+    _nx: usize,
+) -> sys::fmi2Status {
+    unsupported(c, "fmi2SetContinuousStates", CS_ONLY)
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetDerivatives(
+    c: sys::fmi2Component,
+    _derivatives: *mut sys::fmi2Real,
+    _nx: usize,
+) -> sys::fmi2Status {
+    unsupported(c, "fmi2GetDerivatives", CS_ONLY)
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetEventIndicators(
+    c: sys::fmi2Component,
+    _indicators: *mut sys::fmi2Real,
+    _ni: usize,
+) -> sys::fmi2Status {
+    unsupported(c, "fmi2GetEventIndicators", CS_ONLY)
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetContinuousStates(
+    c: sys::fmi2Component,
+    _x: *mut sys::fmi2Real,
+    _nx: usize,
+) -> sys::fmi2Status {
+    unsupported(c, "fmi2GetContinuousStates", CS_ONLY)
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: sys::fmi2Component,
+    _x_nominal: *mut sys::fmi2Real,
+    _nx: usize,
+) -> sys::fmi2Status {
+    unsupported(c, "fmi2GetNominalsOfContinuousStates", CS_ONLY)
+}
+
+/// The exports have exactly the standard's function types (fmi2FunctionTypes.h).
+const _: () = {
+    let _: sys::fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
+    let _: sys::fmi2GetVersionTYPE = Some(fmi2GetVersion);
+    let _: sys::fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
+    let _: sys::fmi2InstantiateTYPE = Some(fmi2Instantiate);
+    let _: sys::fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
+    let _: sys::fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
+    let _: sys::fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);
+    let _: sys::fmi2ExitInitializationModeTYPE = Some(fmi2ExitInitializationMode);
+    let _: sys::fmi2TerminateTYPE = Some(fmi2Terminate);
+    let _: sys::fmi2ResetTYPE = Some(fmi2Reset);
+    let _: sys::fmi2GetRealTYPE = Some(fmi2GetReal);
+    let _: sys::fmi2GetIntegerTYPE = Some(fmi2GetInteger);
+    let _: sys::fmi2GetBooleanTYPE = Some(fmi2GetBoolean);
+    let _: sys::fmi2GetStringTYPE = Some(fmi2GetString);
+    let _: sys::fmi2SetRealTYPE = Some(fmi2SetReal);
+    let _: sys::fmi2SetIntegerTYPE = Some(fmi2SetInteger);
+    let _: sys::fmi2SetBooleanTYPE = Some(fmi2SetBoolean);
+    let _: sys::fmi2SetStringTYPE = Some(fmi2SetString);
+    let _: sys::fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
+    let _: sys::fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
+    let _: sys::fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
+    let _: sys::fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
+    let _: sys::fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
+    let _: sys::fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
+    let _: sys::fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
+    let _: sys::fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
+    let _: sys::fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);
+    let _: sys::fmi2DoStepTYPE = Some(fmi2DoStep);
+    let _: sys::fmi2CancelStepTYPE = Some(fmi2CancelStep);
+    let _: sys::fmi2GetStatusTYPE = Some(fmi2GetStatus);
+    let _: sys::fmi2GetRealStatusTYPE = Some(fmi2GetRealStatus);
+    let _: sys::fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
+    let _: sys::fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
+    let _: sys::fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
+    let _: sys::fmi2EnterEventModeTYPE = Some(fmi2EnterEventMode);
+    let _: sys::fmi2NewDiscreteStatesTYPE = Some(fmi2NewDiscreteStates);
+    let _: sys::fmi2EnterContinuousTimeModeTYPE = Some(fmi2EnterContinuousTimeMode);
+    let _: sys::fmi2CompletedIntegratorStepTYPE = Some(fmi2CompletedIntegratorStep);
+    let _: sys::fmi2SetTimeTYPE = Some(fmi2SetTime);
+    let _: sys::fmi2SetContinuousStatesTYPE = Some(fmi2SetContinuousStates);
+    let _: sys::fmi2GetDerivativesTYPE = Some(fmi2GetDerivatives);
+    let _: sys::fmi2GetEventIndicatorsTYPE = Some(fmi2GetEventIndicators);
+    let _: sys::fmi2GetContinuousStatesTYPE = Some(fmi2GetContinuousStates);
+    let _: sys::fmi2GetNominalsOfContinuousStatesTYPE = Some(fmi2GetNominalsOfContinuousStates);
+};

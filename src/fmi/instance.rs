@@ -1,0 +1,488 @@
+//! The generic co-simulation layer: one instance of any [`Model`], the FMI 2.0
+//! co-simulation state machine, argument checks and input/parameter bookkeeping.
+//! Safe Rust: raw pointers have been turned into slices by the ABI shell already.
+
+use std::any::Any;
+
+use super::logger::{Category, Logger};
+use super::model::{Model, StepError, Values};
+use super::variables::{BaseType, Causality, Kind, ModelInfo};
+use super::{FmiError, FmiResult, Status};
+
+/// The states of FMI 2.0 co-simulation (standard, section 4.2.4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum State {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    /// An internal error (a caught panic): only fmi2Get*, fmi2Reset, fmi2FreeInstance.
+    Error,
+}
+
+use State::*;
+
+const ANY_LIVE: &[State] = &[
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+];
+const READABLE: &[State] = &[InitializationMode, StepComplete, StepFailed, Terminated, Error];
+const WRITABLE: &[State] = &[Instantiated, InitializationMode, StepComplete];
+
+/// What fmi2GetStatus & co. ask for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StatusKind {
+    DoStepStatus,
+    PendingStatus,
+    LastSuccessfulTime,
+    Terminated,
+}
+
+/// The object-safe face of an instance, which the ABI shell calls into.
+pub trait Slave: Send {
+    fn info(&self) -> &'static ModelInfo;
+    fn logger(&self) -> &Logger;
+    fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> FmiResult;
+    fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> FmiResult;
+    fn enter_initialization_mode(&mut self) -> FmiResult;
+    fn exit_initialization_mode(&mut self) -> FmiResult;
+    fn terminate(&mut self) -> FmiResult;
+    fn reset(&mut self) -> FmiResult;
+    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> FmiResult;
+    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> FmiResult;
+    fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> FmiResult;
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> FmiResult;
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> FmiResult;
+    fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> FmiResult;
+    /// fmi2GetString / fmi2SetString: none of our FMUs has String variables.
+    fn check_string_access(&mut self, vrs: &[u32], write: bool) -> FmiResult;
+    fn do_step(&mut self, t: f64, h: f64) -> FmiResult;
+    fn cancel_step(&mut self) -> FmiResult;
+    fn status(&self, kind: StatusKind) -> FmiResult<StatusValue>;
+    fn get_fmu_state(&self) -> FmiResult<Box<dyn Any + Send>>;
+    fn set_fmu_state(&mut self, state: &(dyn Any + Send)) -> FmiResult;
+    fn fmu_state_allowed(&self, function: &str) -> FmiResult;
+    /// Marks the instance unusable after an internal error.
+    fn poison(&mut self);
+    fn state(&self) -> State;
+}
+
+/// The answer to a status query.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StatusValue {
+    Status(Status),
+    Real(f64),
+    Boolean(bool),
+}
+
+/// A saved instance (fmi2GetFMUstate): everything that determines its future.
+#[derive(Clone)]
+struct Snapshot<M: Model> {
+    state: State,
+    values: Values,
+    model: Option<M>,
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    outputs_current: bool,
+}
+
+/// One FMU instance of model `M`.
+pub struct Instance<M: Model> {
+    logger: Logger,
+    state: State,
+    values: Values,
+    /// Created from the parameters on first need in initialization mode.
+    model: Option<M>,
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    /// Whether the outputs in `values` belong to the current state and inputs.
+    outputs_current: bool,
+    last_step_status: Status,
+}
+
+fn error(message: impl Into<String>) -> FmiError {
+    FmiError::new(Status::Error, message)
+}
+
+impl<M: Model> Instance<M> {
+    pub fn new(logger: Logger) -> Self {
+        Self {
+            logger,
+            state: Instantiated,
+            values: Values::start_values(M::info()),
+            model: None,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            outputs_current: false,
+            last_step_status: Status::Ok,
+        }
+    }
+
+    fn require(&self, allowed: &[State], function: &str) -> FmiResult<()> {
+        if allowed.contains(&self.state) {
+            Ok(())
+        } else {
+            Err(error(format!(
+                "{function} is not allowed in state {:?} (allowed in {allowed:?})",
+                self.state
+            )))
+        }
+    }
+
+    fn trace(&self, message: impl FnOnce() -> String) {
+        if self.logger.is_enabled(Category::Calls) {
+            self.logger.log(Status::Ok, Category::Calls, &message());
+        }
+    }
+
+    /// Checks every value reference of a get/set call before anything is touched.
+    fn check_references(&self, vrs: &[u32], base: BaseType, write: bool) -> FmiResult<()> {
+        let info = M::info();
+        let initialized = !matches!(self.state, Instantiated | InitializationMode);
+        for &vr in vrs {
+            let Some(v) = info.variable(vr) else {
+                return Err(error(format!(
+                    "unknown value reference {vr} (this FMU has 0..{})",
+                    info.variables.len().saturating_sub(1)
+                )));
+            };
+            if !base.accepts(&v.kind) {
+                return Err(error(format!(
+                    "value reference {vr} ({}) is a {}, not a {base:?}",
+                    v.name,
+                    v.type_name()
+                )));
+            }
+            if write && !v.settable(initialized) {
+                let why = match v.causality {
+                    Causality::Parameter => "a fixed parameter can only be set before fmi2ExitInitializationMode",
+                    _ => "only inputs and parameters can be set",
+                };
+                return Err(error(format!("cannot set {} (value reference {vr}): {why}", v.name)));
+            }
+        }
+        Ok(())
+    }
+
+    /// Builds the model from the parameters if that has not happened yet.
+    fn ensure_model(&mut self) -> FmiResult<&mut M> {
+        if self.model.is_none() {
+            let model = M::initialize(&self.values, self.start_time)
+                .map_err(|why| error(format!("invalid parameters: {why}")))?;
+            self.model = Some(model);
+        }
+        Ok(self.model.as_mut().expect("model was just created"))
+    }
+
+    /// Brings the outputs up to date with the state and inputs.
+    fn ensure_outputs(&mut self) -> FmiResult<()> {
+        if self.outputs_current {
+            return Ok(());
+        }
+        self.ensure_model()?;
+        let time = self.time;
+        let model = self.model.as_ref().expect("ensured above");
+        // Evaluate into a copy so that a failure leaves the outputs as they were.
+        let mut values = self.values.clone();
+        model
+            .evaluate(&mut values, time)
+            .map_err(|why| error(format!("cannot evaluate outputs at t = {time}: {why}")))?;
+        self.values = values;
+        self.outputs_current = true;
+        Ok(())
+    }
+
+    fn write<T: Copy>(
+        &mut self,
+        vrs: &[u32],
+        values: &[T],
+        base: BaseType,
+        convert: impl Fn(T, &Kind) -> Result<f64, String>,
+    ) -> FmiResult {
+        self.require(WRITABLE, "fmi2Set*")?;
+        self.check_references(vrs, base, true)?;
+        let info = M::info();
+        let mut converted = Vec::with_capacity(vrs.len());
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let v = &info.variables[vr as usize];
+            let x = convert(value, &v.kind).map_err(|why| {
+                error(format!("{} (value reference {vr}): {why}", v.name))
+            })?;
+            converted.push(x);
+        }
+        let mut parameter_changed = false;
+        for (&vr, x) in vrs.iter().zip(converted) {
+            parameter_changed |= info.variables[vr as usize].causality == Causality::Parameter;
+            self.values.set_real(vr, x);
+        }
+        if parameter_changed {
+            self.model = None;
+        }
+        self.outputs_current = false;
+        Ok(Status::Ok)
+    }
+
+    fn read(&mut self, vrs: &[u32], base: BaseType) -> FmiResult<()> {
+        self.require(READABLE, "fmi2Get*")?;
+        self.check_references(vrs, base, false)?;
+        let info = M::info();
+        if vrs
+            .iter()
+            .any(|&vr| info.variables[vr as usize].causality == Causality::Output)
+        {
+            self.ensure_outputs()?;
+        }
+        Ok(())
+    }
+
+    fn snapshot(&self) -> Snapshot<M> {
+        Snapshot {
+            state: self.state,
+            values: self.values.clone(),
+            model: self.model.clone(),
+            time: self.time,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            outputs_current: self.outputs_current,
+        }
+    }
+}
+
+impl<M: Model> Slave for Instance<M> {
+    fn info(&self) -> &'static ModelInfo {
+        M::info()
+    }
+
+    fn logger(&self) -> &Logger {
+        &self.logger
+    }
+
+    fn state(&self) -> State {
+        self.state
+    }
+
+    fn poison(&mut self) {
+        self.state = Error;
+    }
+
+    fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> FmiResult {
+        self.require(ANY_LIVE, "fmi2SetDebugLogging")?;
+        self.logger
+            .set_debug_logging(logging_on, categories)
+            .map_err(error)?;
+        Ok(Status::Ok)
+    }
+
+    fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> FmiResult {
+        self.require(&[Instantiated], "fmi2SetupExperiment")?;
+        self.trace(|| format!("fmi2SetupExperiment(tolerance={tolerance:?}, start={start}, stop={stop:?})"));
+        if !start.is_finite() {
+            return Err(error(format!("start time must be finite, got {start}")));
+        }
+        if let Some(stop) = stop {
+            if !(stop >= start) {
+                return Err(error(format!("stop time {stop} is before the start time {start}")));
+            }
+        }
+        if let Some(tol) = tolerance {
+            if !(tol > 0.0) {
+                return Err(error(format!("tolerance must be > 0, got {tol}")));
+            }
+        }
+        self.start_time = start;
+        self.time = start;
+        self.stop_time = stop;
+        self.model = None;
+        Ok(Status::Ok)
+    }
+
+    fn enter_initialization_mode(&mut self) -> FmiResult {
+        self.require(&[Instantiated], "fmi2EnterInitializationMode")?;
+        self.trace(|| "fmi2EnterInitializationMode".into());
+        self.state = InitializationMode;
+        Ok(Status::Ok)
+    }
+
+    fn exit_initialization_mode(&mut self) -> FmiResult {
+        self.require(&[InitializationMode], "fmi2ExitInitializationMode")?;
+        self.trace(|| "fmi2ExitInitializationMode".into());
+        self.ensure_outputs()?;
+        self.state = StepComplete;
+        Ok(Status::Ok)
+    }
+
+    fn terminate(&mut self) -> FmiResult {
+        self.require(&[StepComplete, StepFailed], "fmi2Terminate")?;
+        self.trace(|| "fmi2Terminate".into());
+        self.state = Terminated;
+        Ok(Status::Ok)
+    }
+
+    fn reset(&mut self) -> FmiResult {
+        self.require(ANY_LIVE, "fmi2Reset")?;
+        self.trace(|| "fmi2Reset".into());
+        let logger = self.logger.clone();
+        *self = Self::new(logger);
+        Ok(Status::Ok)
+    }
+
+    fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> FmiResult {
+        self.read(vrs, BaseType::Real)?;
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = self.values.real(vr);
+        }
+        Ok(Status::Ok)
+    }
+
+    fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> FmiResult {
+        self.read(vrs, BaseType::Integer)?;
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = self.values.integer(vr);
+        }
+        Ok(Status::Ok)
+    }
+
+    fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> FmiResult {
+        self.read(vrs, BaseType::Boolean)?;
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = self.values.boolean(vr) as i32;
+        }
+        Ok(Status::Ok)
+    }
+
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> FmiResult {
+        self.trace(|| format!("fmi2SetReal(vr={vrs:?}, value={values:?})"));
+        self.write(vrs, values, BaseType::Real, |x, _| {
+            if x.is_finite() {
+                Ok(x)
+            } else {
+                Err(format!("value must be finite, got {x}"))
+            }
+        })
+    }
+
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> FmiResult {
+        self.trace(|| format!("fmi2SetInteger(vr={vrs:?}, value={values:?})"));
+        self.write(vrs, values, BaseType::Integer, |x, kind| match kind {
+            Kind::Enumeration(e) if !e.contains(x) => {
+                let items: Vec<String> = e.items.iter().map(|(n, v, _)| format!("{v} = {n}")).collect();
+                Err(format!("{x} is not an item of {} ({})", e.name, items.join(", ")))
+            }
+            _ => Ok(x as f64),
+        })
+    }
+
+    fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> FmiResult {
+        self.trace(|| format!("fmi2SetBoolean(vr={vrs:?}, value={values:?})"));
+        self.write(vrs, values, BaseType::Boolean, |x, _| Ok(if x != 0 { 1.0 } else { 0.0 }))
+    }
+
+    fn check_string_access(&mut self, vrs: &[u32], write: bool) -> FmiResult {
+        if write {
+            self.require(WRITABLE, "fmi2SetString")?;
+        } else {
+            self.require(READABLE, "fmi2GetString")?;
+        }
+        self.check_references(vrs, BaseType::String, write)?;
+        Ok(Status::Ok)
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> FmiResult {
+        self.require(&[StepComplete], "fmi2DoStep")?;
+        self.trace(|| format!("fmi2DoStep(t={t}, h={h})"));
+        if !t.is_finite() || !h.is_finite() || h <= 0.0 {
+            return Err(error(format!(
+                "communication step must be finite and > 0 at a finite time, got t = {t}, h = {h}"
+            )));
+        }
+        let tolerance = 1e-9 * self.time.abs().max(1.0);
+        if (t - self.time).abs() > tolerance {
+            return Err(error(format!(
+                "communication point {t} does not match the instance's time {}",
+                self.time
+            )));
+        }
+        if let Some(stop) = self.stop_time {
+            if t + h > stop + 1e-9 * stop.abs().max(1.0) {
+                return Err(error(format!(
+                    "step to {} goes past the stop time {stop} set in fmi2SetupExperiment",
+                    t + h
+                )));
+            }
+        }
+        let values = &self.values;
+        let model = self.model.as_mut().expect("a model exists after initialization");
+        match model.step(values, t, h) {
+            Ok(()) => {
+                self.time = t + h;
+                self.outputs_current = false;
+                self.last_step_status = Status::Ok;
+                Ok(Status::Ok)
+            }
+            Err(StepError::Discard(why)) => {
+                self.state = StepFailed;
+                self.last_step_status = Status::Discard;
+                Err(FmiError::new(
+                    Status::Discard,
+                    format!("step from t = {t} by {h} s discarded, state kept at t = {}: {why}", self.time),
+                ))
+            }
+            Err(StepError::Error(why)) => Err(error(format!("step from t = {t} by {h} s failed: {why}"))),
+        }
+    }
+
+    fn cancel_step(&mut self) -> FmiResult {
+        Err(error(
+            "fmi2CancelStep: this FMU steps synchronously, so there is never a step to cancel",
+        ))
+    }
+
+    fn status(&self, kind: StatusKind) -> FmiResult<StatusValue> {
+        self.require(&[StepComplete, StepFailed, Terminated], "fmi2Get*Status")?;
+        match kind {
+            StatusKind::DoStepStatus => Ok(StatusValue::Status(self.last_step_status)),
+            StatusKind::LastSuccessfulTime => Ok(StatusValue::Real(self.time)),
+            StatusKind::Terminated => Ok(StatusValue::Boolean(false)),
+            StatusKind::PendingStatus => Err(error(
+                "no pending status: this FMU never returns fmi2Pending",
+            )),
+        }
+    }
+
+    fn fmu_state_allowed(&self, function: &str) -> FmiResult {
+        self.require(ANY_LIVE, function)?;
+        Ok(Status::Ok)
+    }
+
+    fn get_fmu_state(&self) -> FmiResult<Box<dyn Any + Send>> {
+        self.require(ANY_LIVE, "fmi2GetFMUstate")?;
+        Ok(Box::new(self.snapshot()))
+    }
+
+    fn set_fmu_state(&mut self, state: &(dyn Any + Send)) -> FmiResult {
+        self.require(ANY_LIVE, "fmi2SetFMUstate")?;
+        let Some(s) = state.downcast_ref::<Snapshot<M>>() else {
+            return Err(error(format!(
+                "fmi2SetFMUstate: the state was not taken from a {} instance",
+                M::info().model_name
+            )));
+        };
+        let s = s.clone();
+        self.state = s.state;
+        self.values = s.values;
+        self.model = s.model;
+        self.time = s.time;
+        self.start_time = s.start_time;
+        self.stop_time = s.stop_time;
+        self.outputs_current = s.outputs_current;
+        Ok(Status::Ok)
+    }
+}

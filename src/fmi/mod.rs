@@ -1,0 +1,65 @@
+//! Everything FMI: the C ABI shell ([`abi`]), the generic co-simulation layer
+//! ([`instance`]), the model interface ([`model`]), variable tables and the model
+//! description generated from them. The only module of the crate with `unsafe` code.
+
+#![allow(unsafe_code)]
+
+pub mod abi;
+pub mod instance;
+pub mod logger;
+pub mod model;
+pub mod model_description;
+pub mod variables;
+
+pub use instance::{Instance, Slave};
+pub use logger::Logger;
+pub use model::{Model, StepError, Values};
+pub use model_description::model_description_xml;
+pub use variables::{ModelInfo, TableBuilder, Vec6Ref};
+
+/// fmi2Status, with the standard's numeric values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+    Pending = 5,
+}
+
+/// A call that did not succeed: the status it returns and why, for the log.
+/// This is the one error type of the FMI layer; the ABI shell turns it into a status
+/// and a log line in one place.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FmiError {
+    pub status: Status,
+    pub message: String,
+}
+
+impl FmiError {
+    pub fn new(status: Status, message: impl Into<String>) -> Self {
+        Self {
+            status,
+            message: message.into(),
+        }
+    }
+}
+
+pub type FmiResult<T = Status> = Result<T, FmiError>;
+
+/// How the shell creates an instance of one model.
+#[derive(Clone, Copy)]
+pub struct ModelEntry {
+    pub info: fn() -> &'static ModelInfo,
+    pub create: fn(Logger) -> Box<dyn Slave>,
+}
+
+impl ModelEntry {
+    pub fn of<M: Model>() -> Self {
+        Self {
+            info: M::info,
+            create: |logger| Box::new(Instance::<M>::new(logger)),
+        }
+    }
+}

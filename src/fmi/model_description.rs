@@ -1,0 +1,289 @@
+//! modelDescription.xml, generated from a [`ModelInfo`]: no binary is loaded, nothing
+//! depends on the clock, so identical tables give identical bytes.
+
+use std::fmt::Write;
+
+use super::variables::{Causality, Initial, Kind, ModelInfo, Variability};
+
+/// SI decomposition of each unit the FMUs use: (kg, m, s, rad) exponents and, for
+/// angles, the display unit in degrees.
+const UNITS: &[(&str, [i32; 4], Option<(&str, f64)>)] = &[
+    ("1/s", [0, 0, -1, 0], None),
+    ("J", [1, 2, -2, 0], None),
+    ("N", [1, 1, -2, 0], None),
+    ("N.m", [1, 2, -2, 0], None),
+    ("N.m.s/rad", [1, 2, -1, -1], None),
+    ("N.m.s2/rad2", [1, 2, 0, -2], None),
+    ("N.s/m", [1, 0, -1, 0], None),
+    ("N.s2/m2", [1, -1, 0, 0], None),
+    ("kg", [1, 0, 0, 0], None),
+    ("kg.m", [1, 1, 0, 0], None),
+    ("kg.m2", [1, 2, 0, 0], None),
+    ("kg/m3", [1, -3, 0, 0], None),
+    ("m", [0, 1, 0, 0], None),
+    ("m/s", [0, 1, -1, 0], None),
+    ("m/s2", [0, 1, -2, 0], None),
+    ("m3", [0, 3, 0, 0], None),
+    ("rad", [0, 0, 0, 1], Some(("deg", 57.295_779_513_082_32))),
+    ("rad/s", [0, 0, -1, 1], Some(("deg/s", 57.295_779_513_082_32))),
+    ("rad/s2", [0, 0, -2, 1], Some(("deg/s2", 57.295_779_513_082_32))),
+    ("s", [0, 0, 1, 0], None),
+];
+
+/// Placeholder standing in for the GUID while the GUID itself is derived.
+const GUID_PLACEHOLDER: &str = "{00000000-0000-0000-0000-000000000000}";
+
+/// A name-based (v5) UUID of the description with the GUID left out: any change to the
+/// table gives a new GUID, and the same table always gives the same one.
+pub fn derive_guid(info: &ModelInfo) -> String {
+    let namespace = uuid::Uuid::from_u128(0x5f1e_a0c4_9b7d_4c1e_8f0a_726f_762d_666d);
+    let xml = render(info, GUID_PLACEHOLDER);
+    format!("{{{}}}", uuid::Uuid::new_v5(&namespace, xml.as_bytes()))
+}
+
+/// The model description of `info`, as it is written into the FMU.
+pub fn model_description_xml(info: &ModelInfo) -> String {
+    render(info, &info.guid)
+}
+
+fn escape(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// Shortest text that parses back to the same f64.
+fn real(value: f64) -> String {
+    let text = format!("{value:?}");
+    text.strip_suffix(".0").map(str::to_owned).unwrap_or(text)
+}
+
+fn render(info: &ModelInfo, guid: &str) -> String {
+    let mut x = String::new();
+    x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = writeln!(
+        x,
+        "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{}\"\n  guid=\"{guid}\"\n  description=\"{}\"\n  generationTool=\"rov-fmu {}\"\n  variableNamingConvention=\"structured\"\n  numberOfEventIndicators=\"0\">",
+        escape(info.model_name),
+        escape(info.description),
+        env!("CARGO_PKG_VERSION"),
+    );
+    let _ = writeln!(
+        x,
+        "  <CoSimulation\n    modelIdentifier=\"{}\"\n    needsExecutionTool=\"false\"\n    canHandleVariableCommunicationStepSize=\"true\"\n    canInterpolateInputs=\"false\"\n    maxOutputDerivativeOrder=\"0\"\n    canRunAsynchronuously=\"false\"\n    canBeInstantiatedOnlyOncePerProcess=\"false\"\n    canNotUseMemoryManagementFunctions=\"true\"\n    canGetAndSetFMUstate=\"true\"\n    canSerializeFMUstate=\"false\"\n    providesDirectionalDerivative=\"false\"/>",
+        info.model_identifier
+    );
+
+    // Unit definitions: only the units this FMU uses, in a fixed order.
+    let used: Vec<_> = UNITS
+        .iter()
+        .filter(|(name, _, _)| {
+            info.variables
+                .iter()
+                .any(|v| matches!(v.kind, Kind::Real { unit: Some(u) } if u == *name))
+        })
+        .collect();
+    for v in &info.variables {
+        if let Kind::Real { unit: Some(u) } = v.kind {
+            assert!(
+                UNITS.iter().any(|(n, _, _)| *n == u),
+                "unit {u} of {} has no definition",
+                v.name
+            );
+        }
+    }
+    if !used.is_empty() {
+        x.push_str("  <UnitDefinitions>\n");
+        for (name, [kg, m, s, rad], display) in used {
+            let _ = write!(x, "    <Unit name=\"{}\">\n      <BaseUnit", escape(name));
+            for (attr, exp) in [("kg", kg), ("m", m), ("s", s), ("rad", rad)] {
+                if *exp != 0 {
+                    let _ = write!(x, " {attr}=\"{exp}\"");
+                }
+            }
+            x.push_str("/>\n");
+            if let Some((display_name, factor)) = display {
+                let _ = writeln!(
+                    x,
+                    "      <DisplayUnit name=\"{display_name}\" factor=\"{}\"/>",
+                    real(*factor)
+                );
+            }
+            x.push_str("    </Unit>\n");
+        }
+        x.push_str("  </UnitDefinitions>\n");
+    }
+
+    // Enumeration types, in order of first use.
+    let mut enums = Vec::new();
+    for v in &info.variables {
+        if let Kind::Enumeration(e) = v.kind {
+            if !enums.iter().any(|f: &&super::variables::EnumerationType| f.name == e.name) {
+                enums.push(e);
+            }
+        }
+    }
+    if !enums.is_empty() {
+        x.push_str("  <TypeDefinitions>\n");
+        for e in &enums {
+            let _ = writeln!(
+                x,
+                "    <SimpleType name=\"{}\">\n      <Enumeration>",
+                escape(e.name)
+            );
+            for (item, value, description) in e.items {
+                let _ = writeln!(
+                    x,
+                    "        <Item name=\"{}\" value=\"{value}\" description=\"{}\"/>",
+                    escape(item),
+                    escape(description)
+                );
+            }
+            x.push_str("      </Enumeration>\n    </SimpleType>\n");
+        }
+        x.push_str("  </TypeDefinitions>\n");
+    }
+
+    x.push_str("  <LogCategories>\n");
+    for (name, description) in super::logger::CATEGORIES {
+        let _ = writeln!(
+            x,
+            "    <Category name=\"{name}\" description=\"{}\"/>",
+            escape(description)
+        );
+    }
+    x.push_str("  </LogCategories>\n");
+
+    let (start, stop, tolerance, step) = info.default_experiment;
+    let _ = write!(
+        x,
+        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\"",
+        real(start),
+        real(stop)
+    );
+    if let Some(tol) = tolerance {
+        let _ = write!(x, " tolerance=\"{}\"", real(tol));
+    }
+    let _ = writeln!(x, " stepSize=\"{}\"/>", real(step));
+
+    x.push_str("  <ModelVariables>\n");
+    for (index, v) in info.variables.iter().enumerate() {
+        let causality = match v.causality {
+            Causality::Parameter => "parameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Independent => "independent",
+        };
+        let variability = match v.variability {
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Continuous => "continuous",
+            Variability::Discrete => "discrete",
+        };
+        let _ = write!(
+            x,
+            "    <!-- {} -->\n    <ScalarVariable name=\"{}\" valueReference=\"{index}\" description=\"{}\" causality=\"{causality}\" variability=\"{variability}\"",
+            index + 1,
+            escape(&v.name),
+            escape(&v.description),
+        );
+        if v.initial() == Some(Initial::Calculated) {
+            x.push_str(" initial=\"calculated\"");
+        }
+        x.push_str(">\n");
+        let mut attrs = String::new();
+        if let Some(start) = v.start {
+            match v.kind {
+                Kind::Boolean => {
+                    let _ = write!(attrs, " start=\"{}\"", start != 0.0);
+                }
+                Kind::Real { .. } => {
+                    let _ = write!(attrs, " start=\"{}\"", real(start));
+                }
+                Kind::Integer | Kind::Enumeration(_) => {
+                    let _ = write!(attrs, " start=\"{}\"", start as i64);
+                }
+            }
+        }
+        if let Some(min) = v.min {
+            let _ = write!(attrs, " min=\"{}\"", real(min));
+        }
+        if let Some(max) = v.max {
+            let _ = write!(attrs, " max=\"{}\"", real(max));
+        }
+        match v.kind {
+            Kind::Real { unit: Some(unit) } => {
+                let display = UNITS
+                    .iter()
+                    .find(|(n, _, _)| *n == unit)
+                    .and_then(|(_, _, d)| d.map(|(name, _)| name));
+                let _ = write!(x, "      <Real unit=\"{}\"", escape(unit));
+                if let Some(display) = display {
+                    let _ = write!(x, " displayUnit=\"{display}\"");
+                }
+                let _ = writeln!(x, "{attrs}/>");
+            }
+            Kind::Real { unit: None } => {
+                let _ = writeln!(x, "      <Real{attrs}/>");
+            }
+            Kind::Integer => {
+                let _ = writeln!(x, "      <Integer{attrs}/>");
+            }
+            Kind::Boolean => {
+                let _ = writeln!(x, "      <Boolean{attrs}/>");
+            }
+            Kind::Enumeration(e) => {
+                let _ = writeln!(
+                    x,
+                    "      <Enumeration declaredType=\"{}\"{attrs}/>",
+                    escape(e.name)
+                );
+            }
+        }
+        x.push_str("    </ScalarVariable>\n");
+    }
+    x.push_str("  </ModelVariables>\n");
+
+    x.push_str("  <ModelStructure>\n");
+    let outputs: Vec<(usize, &super::variables::Variable)> = info
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .collect();
+    if !outputs.is_empty() {
+        x.push_str("    <Outputs>\n");
+        for (index, v) in &outputs {
+            let deps: Vec<String> = v.dependencies.iter().map(|d| (d + 1).to_string()).collect();
+            let kinds = vec!["dependent"; deps.len()].join(" ");
+            let _ = writeln!(
+                x,
+                "      <Unknown index=\"{}\" dependencies=\"{}\" dependenciesKind=\"{kinds}\"/>",
+                index + 1,
+                deps.join(" ")
+            );
+        }
+        x.push_str("    </Outputs>\n");
+        // Calculated outputs are the initial unknowns; during initialization they may
+        // depend on any parameter and input, which is what an absent list declares.
+        x.push_str("    <InitialUnknowns>\n");
+        for (index, v) in &outputs {
+            if v.initial() == Some(Initial::Calculated) {
+                let _ = writeln!(x, "      <Unknown index=\"{}\"/>", index + 1);
+            }
+        }
+        x.push_str("    </InitialUnknowns>\n");
+    }
+    x.push_str("  </ModelStructure>\n");
+    x.push_str("</fmiModelDescription>\n");
+    x
+}

@@ -1,0 +1,13 @@
+//! rov-fmu: an ROV plant, MCSMC and LSM trajectory-tracking controllers and their
+//! sources as FMI 2.0 co-simulation FMUs.
+//!
+//! - [`physics`]: the vehicle's equations of motion (SPEC E1–E6) and integrators.
+//! - [`fmi`]: the one module that speaks FMI: C ABI, state machine, logging, model
+//!   descriptions. Every `unsafe` line of the crate lives there.
+//! - [`models`]: each FMU's variable table and step logic behind the [`fmi::Model`] trait.
+
+#![deny(unsafe_code)]
+
+pub mod fmi;
+pub mod models;
+pub mod physics;

@@ -1,0 +1,161 @@
+//! RovPlant: the 6-DOF vehicle of SPEC §2 (E1–E6) as a co-simulation model.
+//! Inputs τ and τ_d are held over a step; η and ν are integrated from t to t + h.
+
+use std::sync::OnceLock;
+
+use crate::fmi::variables::{EnumerationType, BODY_ACCELERATION, BODY_FORCE, BODY_VELOCITY, POSE};
+use crate::fmi::{Model, ModelInfo, StepError, TableBuilder, Values, Vec6Ref};
+use crate::models::vehicle_parameters::VehicleParameters;
+use crate::physics::integrator::{self, Integrator, Method, StepFailure};
+use crate::physics::{Jacobian, PlantState, StateParts, Vehicle, VehicleModel};
+
+pub static INTEGRATOR_METHOD: EnumerationType = EnumerationType {
+    name: "IntegratorMethod",
+    items: &[
+        ("rk4", 1, "classical Runge-Kutta 4, fixed sub-steps of at most max_step"),
+        ("dopri45", 2, "Dormand-Prince 5(4), adaptive sub-steps with error control at tolerance"),
+    ],
+};
+
+/// Value references of RovPlant's variables.
+#[derive(Debug)]
+pub struct Ports {
+    pub tau: Vec6Ref,
+    pub tau_d: Vec6Ref,
+    pub eta: Vec6Ref,
+    pub nu: Vec6Ref,
+    pub nu_dot: Vec6Ref,
+    pub vehicle: VehicleParameters,
+    pub eta0: Vec6Ref,
+    pub nu0: Vec6Ref,
+    pub integrator: u32,
+    pub max_step: u32,
+    pub tolerance: u32,
+}
+
+fn definition() -> &'static (ModelInfo, Ports) {
+    static DEFINITION: OnceLock<(ModelInfo, Ports)> = OnceLock::new();
+    DEFINITION.get_or_init(|| {
+        let mut t = TableBuilder::new();
+        let tau = t.input6("tau", &BODY_FORCE, "Thrust in the body frame");
+        let tau_d = t.input6("tau_d", &BODY_FORCE, "Disturbance force in the body frame");
+        let eta = t.output6("eta", &POSE, "Position and Euler angles in NED");
+        let nu = t.output6("nu", &BODY_VELOCITY, "Body-frame velocity");
+        let nu_dot = t.output6("nu_dot", &BODY_ACCELERATION, "Body-frame acceleration");
+        t.depends_on(nu_dot.vrs(), &tau.vrs().chain(tau_d.vrs()).collect::<Vec<_>>());
+        let vehicle = VehicleParameters::declare(&mut t, &Vehicle::bluerov2_heavy(), "vehicle");
+        let pose_units = POSE.units.map(Some);
+        let velocity_units = BODY_VELOCITY.units.map(Some);
+        let eta0 = t.real_parameter6("eta0", &POSE, pose_units, [0.0; 6], "Initial position and attitude");
+        let nu0 = t.real_parameter6("nu0", &BODY_VELOCITY, velocity_units, [0.0; 6], "Initial body velocity");
+        let defaults = integrator::Settings::default();
+        let integrator = t.enumeration_parameter(
+            "integrator",
+            &INTEGRATOR_METHOD,
+            defaults.method as i32,
+            "Integration method inside a communication step",
+        );
+        let max_step = t.real_parameter_min(
+            "max_step",
+            Some("s"),
+            defaults.max_step,
+            0.0,
+            "Longest integration sub-step; a communication step is split into sub-steps no longer than this",
+        );
+        let tolerance = t.real_parameter_min(
+            "tolerance",
+            None,
+            defaults.tolerance,
+            0.0,
+            "Relative and absolute error tolerance per sub-step (dopri45)",
+        );
+        let info = ModelInfo::new(
+            "RovPlant",
+            "RovPlant",
+            "6-DOF ROV after Fossen (kinematics E1, kinetics E2-E6), BlueROV2 Heavy defaults",
+            t.finish(),
+            (0.0, 20.0, None, 0.1),
+        );
+        let ports = Ports { tau, tau_d, eta, nu, nu_dot, vehicle, eta0, nu0, integrator, max_step, tolerance };
+        (info, ports)
+    })
+}
+
+pub fn ports() -> &'static Ports {
+    &definition().1
+}
+
+/// The plant's state between steps.
+#[derive(Debug, Clone)]
+pub struct RovPlant {
+    vehicle: VehicleModel,
+    state: PlantState,
+    integrator: Integrator,
+}
+
+impl RovPlant {
+    pub fn state(&self) -> &PlantState {
+        &self.state
+    }
+
+    pub fn rhs_evaluations(&self) -> u64 {
+        self.integrator.rhs_evaluations
+    }
+}
+
+impl Model for RovPlant {
+    fn info() -> &'static ModelInfo {
+        &definition().0
+    }
+
+    fn initialize(values: &Values, _start_time: f64) -> Result<Self, String> {
+        let p = ports();
+        let vehicle = VehicleModel::new(&p.vehicle.read(values)).map_err(|e| e.0)?;
+        let method = Method::from_code(values.integer(p.integrator))
+            .ok_or_else(|| format!("integrator must be 1 (rk4) or 2 (dopri45), got {}", values.integer(p.integrator)))?;
+        let settings = integrator::Settings {
+            method,
+            max_step: values.real(p.max_step),
+            tolerance: values.real(p.tolerance),
+        };
+        settings.validate()?;
+        let eta0 = values.vec6(p.eta0);
+        Jacobian::new(&eta0).map_err(|e| format!("initial attitude eta0: {e}"))?;
+        Ok(Self {
+            vehicle,
+            state: PlantState::from_parts(&eta0, &values.vec6(p.nu0)),
+            integrator: Integrator::new(settings),
+        })
+    }
+
+    fn evaluate(&self, values: &mut Values, _time: f64) -> Result<(), String> {
+        let p = ports();
+        let (eta, nu) = (self.state.eta(), self.state.nu());
+        let tau = values.vec6(p.tau) + values.vec6(p.tau_d);
+        let nu_dot = self.vehicle.acceleration(&eta, &nu, &tau);
+        values.set_vec6(p.eta, &eta);
+        values.set_vec6(p.nu, &nu);
+        values.set_vec6(p.nu_dot, &nu_dot);
+        Ok(())
+    }
+
+    fn step(&mut self, values: &Values, _time: f64, h: f64) -> Result<(), StepError> {
+        let p = ports();
+        let tau = values.vec6(p.tau) + values.vec6(p.tau_d);
+        let vehicle = &self.vehicle;
+        // Integrate on a copy: a refused step leaves the integrator's memory untouched.
+        let mut integrator = self.integrator.clone();
+        let next = integrator
+            .advance(|x: &PlantState| vehicle.state_derivative(x, &tau), &self.state, h)
+            .map_err(|failure| match failure {
+                StepFailure::RightHandSide(singularity) => StepError::Discard(singularity.to_string()),
+                StepFailure::StepSizeUnderflow { at } => StepError::Discard(format!(
+                    "the error control needed sub-steps too small to represent, {at} s into the step"
+                )),
+                StepFailure::NonFinite => StepError::Discard("the state became non-finite".into()),
+            })?;
+        self.state = next;
+        self.integrator = integrator;
+        Ok(())
+    }
+}

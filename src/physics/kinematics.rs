@@ -1,0 +1,249 @@
+//! Fossen's zyx Euler-angle kinematics (SPEC E1): η̇ = J(η)ν, J = blkdiag(R, T).
+//!
+//! Function names follow the MSS toolbox (`Rzyx`, `Tzyx`) so that a reader can hold
+//! the code against the textbook.
+
+use nalgebra::{Matrix3, Vector3, Vector6};
+
+use super::kinetics::smtrx;
+
+/// |cos θ| below this is treated as the gimbal-lock singularity of T(φ, θ).
+pub const PITCH_SINGULARITY_COS: f64 = 1e-6;
+
+/// The attitude is at (or numerically indistinguishable from) pitch = ±90°,
+/// where T(φ, θ) of E1 has no inverse and η̇ is not defined.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PitchSingularity {
+    pub theta: f64,
+}
+
+impl std::fmt::Display for PitchSingularity {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "pitch θ = {:.6} rad is at the Euler-angle singularity (±90°), where T(φ, θ) of E1 is undefined",
+            self.theta
+        )
+    }
+}
+
+/// E1: rotation matrix from {b} to {n}, R = Rz(ψ) Ry(θ) Rx(φ) (MSS `Rzyx`).
+pub fn rzyx(phi: f64, theta: f64, psi: f64) -> Matrix3<f64> {
+    let (sphi, cphi) = phi.sin_cos();
+    let (sth, cth) = theta.sin_cos();
+    let (spsi, cpsi) = psi.sin_cos();
+    Matrix3::new(
+        cpsi * cth,
+        -spsi * cphi + cpsi * sth * sphi,
+        spsi * sphi + cpsi * cphi * sth,
+        spsi * cth,
+        cpsi * cphi + sphi * sth * spsi,
+        -cpsi * sphi + sth * spsi * cphi,
+        -sth,
+        cth * sphi,
+        cth * cphi,
+    )
+}
+
+/// E1: Euler-angle rate transformation, [φ̇ θ̇ ψ̇]ᵀ = T(φ, θ) [p q r]ᵀ (MSS `Tzyx`).
+pub fn tzyx(phi: f64, theta: f64) -> Result<Matrix3<f64>, PitchSingularity> {
+    let (sphi, cphi) = phi.sin_cos();
+    let (sth, cth) = theta.sin_cos();
+    if cth.abs() < PITCH_SINGULARITY_COS || !cth.is_finite() {
+        return Err(PitchSingularity { theta });
+    }
+    let tth = sth / cth;
+    Ok(Matrix3::new(
+        1.0,
+        sphi * tth,
+        cphi * tth,
+        0.0,
+        cphi,
+        -sphi,
+        0.0,
+        sphi / cth,
+        cphi / cth,
+    ))
+}
+
+/// Inverse of T(φ, θ) in closed form: [p q r]ᵀ = T⁻¹ [φ̇ θ̇ ψ̇]ᵀ. Defined everywhere.
+pub fn tzyx_inverse(phi: f64, theta: f64) -> Matrix3<f64> {
+    let (sphi, cphi) = phi.sin_cos();
+    let (sth, cth) = theta.sin_cos();
+    Matrix3::new(
+        1.0,
+        0.0,
+        -sth,
+        0.0,
+        cphi,
+        cth * sphi,
+        0.0,
+        -sphi,
+        cth * cphi,
+    )
+}
+
+/// J(η) of E1 held in its two 3×3 blocks, so that it is applied without a 6×6 product.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Jacobian {
+    /// R(φ, θ, ψ): linear velocity {b} → {n}.
+    pub r: Matrix3<f64>,
+    /// T(φ, θ): body rates → Euler-angle rates.
+    pub t: Matrix3<f64>,
+    /// T⁻¹(φ, θ).
+    pub t_inv: Matrix3<f64>,
+    phi: f64,
+    theta: f64,
+}
+
+impl Jacobian {
+    /// E1: J(η) at the attitude of `eta`; fails at pitch ±90°.
+    pub fn new(eta: &Vector6<f64>) -> Result<Self, PitchSingularity> {
+        let (phi, theta, psi) = (eta[3], eta[4], eta[5]);
+        Ok(Self {
+            r: rzyx(phi, theta, psi),
+            t: tzyx(phi, theta)?,
+            t_inv: tzyx_inverse(phi, theta),
+            phi,
+            theta,
+        })
+    }
+
+    /// η̇ = J(η) ν.
+    pub fn apply(&self, nu: &Vector6<f64>) -> Vector6<f64> {
+        stack(
+            self.r * nu.fixed_rows::<3>(0),
+            self.t * nu.fixed_rows::<3>(3),
+        )
+    }
+
+    /// ν = J⁻¹(η) η̇, with R⁻¹ = Rᵀ.
+    pub fn apply_inverse(&self, eta_dot: &Vector6<f64>) -> Vector6<f64> {
+        stack(
+            self.r.transpose() * eta_dot.fixed_rows::<3>(0),
+            self.t_inv * eta_dot.fixed_rows::<3>(3),
+        )
+    }
+
+    /// The full 6×6 J(η), for tests and for users who want the matrix.
+    pub fn matrix(&self) -> nalgebra::Matrix6<f64> {
+        let mut j = nalgebra::Matrix6::zeros();
+        j.fixed_view_mut::<3, 3>(0, 0).copy_from(&self.r);
+        j.fixed_view_mut::<3, 3>(3, 3).copy_from(&self.t);
+        j
+    }
+
+    /// J̇ w: the exact time derivative of J along the motion with body velocity `nu`
+    /// (η̇ = J ν), applied to `w`. Ṙ = R S(ω) with ω = ν₂ the body rates;
+    /// Ṫ = ∂T/∂φ φ̇ + ∂T/∂θ θ̇ with [φ̇, θ̇] from T ν₂.
+    pub fn derivative_apply(&self, nu: &Vector6<f64>, w: &Vector6<f64>) -> Vector6<f64> {
+        let omega: Vector3<f64> = nu.fixed_rows::<3>(3).into_owned();
+        let euler_rates = self.t * omega;
+        let (phi_dot, theta_dot) = (euler_rates[0], euler_rates[1]);
+        let r_dot = self.r * smtrx(&omega);
+        let (sphi, cphi) = self.phi.sin_cos();
+        let (sth, cth) = self.theta.sin_cos();
+        let tth = sth / cth;
+        let sec2 = 1.0 / (cth * cth);
+        let dt_dphi = Matrix3::new(
+            0.0,
+            cphi * tth,
+            -sphi * tth,
+            0.0,
+            -sphi,
+            -cphi,
+            0.0,
+            cphi / cth,
+            -sphi / cth,
+        );
+        let dt_dtheta = Matrix3::new(
+            0.0,
+            sphi * sec2,
+            cphi * sec2,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            sphi * sth * sec2,
+            cphi * sth * sec2,
+        );
+        let t_dot = dt_dphi * phi_dot + dt_dtheta * theta_dot;
+        stack(r_dot * w.fixed_rows::<3>(0), t_dot * w.fixed_rows::<3>(3))
+    }
+}
+
+/// [a; b] as a 6-vector.
+pub fn stack<A, B>(a: A, b: B) -> Vector6<f64>
+where
+    A: Into<Vector3<f64>>,
+    B: Into<Vector3<f64>>,
+{
+    let (a, b) = (a.into(), b.into());
+    Vector6::new(a[0], a[1], a[2], b[0], b[1], b[2])
+}
+
+/// Wraps an angle to (−π, π].
+pub fn wrap_to_pi(angle: f64) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    let wrapped = (angle + PI).rem_euclid(TAU) - PI;
+    if wrapped <= -PI {
+        wrapped + TAU
+    } else {
+        wrapped
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample_eta() -> Vector6<f64> {
+        Vector6::new(1.0, -2.0, 3.0, 0.3, -0.4, 2.5)
+    }
+
+    #[test]
+    fn rotation_is_orthonormal() {
+        let r = rzyx(0.3, -0.4, 2.5);
+        assert!((r * r.transpose() - Matrix3::identity()).norm() < 1e-14);
+        assert!((r.determinant() - 1.0).abs() < 1e-14);
+    }
+
+    #[test]
+    fn jacobian_inverse_is_inverse() {
+        let j = Jacobian::new(&sample_eta()).unwrap();
+        let j_inv = j.matrix().try_inverse().unwrap();
+        let nu = Vector6::new(0.1, 0.2, -0.3, 0.4, -0.5, 0.6);
+        assert!((j.apply_inverse(&j.apply(&nu)) - nu).norm() < 1e-14);
+        assert!((j_inv * j.apply(&nu) - nu).norm() < 1e-13);
+        assert!((j.matrix() * j_inv - nalgebra::Matrix6::identity()).norm() < 1e-13);
+    }
+
+    #[test]
+    fn singular_pitch_is_refused() {
+        let eta = Vector6::new(0.0, 0.0, 0.0, 0.1, std::f64::consts::FRAC_PI_2, 0.0);
+        assert!(Jacobian::new(&eta).is_err());
+    }
+
+    #[test]
+    fn jacobian_derivative_matches_finite_difference() {
+        let eta = sample_eta();
+        let nu = Vector6::new(0.1, 0.2, -0.3, 0.4, -0.5, 0.6);
+        let w = Vector6::new(-0.7, 0.3, 0.9, -0.2, 0.8, 0.1);
+        let j = Jacobian::new(&eta).unwrap();
+        let eta_dot = j.apply(&nu);
+        let dt = 1e-6;
+        let jp = Jacobian::new(&(eta + eta_dot * dt)).unwrap().apply(&w);
+        let jm = Jacobian::new(&(eta - eta_dot * dt)).unwrap().apply(&w);
+        let fd = (jp - jm) / (2.0 * dt);
+        assert!((j.derivative_apply(&nu, &w) - fd).norm() < 1e-8);
+    }
+
+    #[test]
+    fn wrap_covers_half_open_interval() {
+        use std::f64::consts::PI;
+        assert_eq!(wrap_to_pi(PI), PI);
+        assert!((wrap_to_pi(-PI) - PI).abs() < 1e-15);
+        assert!((wrap_to_pi(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-15);
+        assert!((wrap_to_pi(0.1 + 4.0 * PI) - 0.1).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,127 @@
+//! Fossen's 6-DOF kinetics terms (SPEC E3–E6), named after the MSS toolbox
+//! (`Smtrx`, `m2c`, `gvect`). Products such as C(ν)w are formed directly from cross
+//! products rather than by building the 6×6 matrix: same equations, a third of the work.
+
+use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+
+use super::kinematics::stack;
+
+/// E3: skew-symmetric matrix S(a), S(a) b = a × b (MSS `Smtrx`).
+pub fn smtrx(a: &Vector3<f64>) -> Matrix3<f64> {
+    Matrix3::new(0.0, -a[2], a[1], a[2], 0.0, -a[0], -a[1], a[0], 0.0)
+}
+
+/// E3: rigid-body mass matrix about the body origin,
+/// M_RB = [[m I₃, −m S(r_g)], [m S(r_g), I_o]], I_o = I_g − m S(r_g)².
+pub fn rigid_body_mass_matrix(
+    mass: f64,
+    r_g: &Vector3<f64>,
+    inertia_cg: &Matrix3<f64>,
+) -> Matrix6<f64> {
+    let s = smtrx(r_g);
+    let inertia_origin = inertia_cg - mass * s * s;
+    let mut m = Matrix6::zeros();
+    m.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&(Matrix3::identity() * mass));
+    m.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-mass * s));
+    m.fixed_view_mut::<3, 3>(3, 0).copy_from(&(mass * s));
+    m.fixed_view_mut::<3, 3>(3, 3).copy_from(&inertia_origin);
+    m
+}
+
+/// (M + Mᵀ)/2, as E4 requires before forming C.
+pub fn symmetrize(m: &Matrix6<f64>) -> Matrix6<f64> {
+    (m + m.transpose()) * 0.5
+}
+
+/// E4 as a matrix: Fossen's skew-symmetric parametrisation (MSS `m2c`) of a symmetric M,
+/// C(ν) = [[0, −S(M₁₁ν₁+M₁₂ν₂)], [−S(M₁₁ν₁+M₁₂ν₂), −S(M₂₁ν₁+M₂₂ν₂)]].
+pub fn m2c(m: &Matrix6<f64>, nu: &Vector6<f64>) -> Matrix6<f64> {
+    let (a, b) = momentum_blocks(m, nu);
+    let mut c = Matrix6::zeros();
+    c.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-smtrx(&a)));
+    c.fixed_view_mut::<3, 3>(3, 0).copy_from(&(-smtrx(&a)));
+    c.fixed_view_mut::<3, 3>(3, 3).copy_from(&(-smtrx(&b)));
+    c
+}
+
+/// E4 as a product: C(ν) w with C from `m2c(M, ν)`, without building C.
+/// With a = M₁₁ν₁+M₁₂ν₂ and b = M₂₁ν₁+M₂₂ν₂: C(ν) w = [−a × w₂; −a × w₁ − b × w₂].
+/// C is linear in M, so m2c(M_RB, ν) + m2c(M_A, ν) = m2c(M_RB + M_A, ν).
+pub fn coriolis_force(m: &Matrix6<f64>, nu: &Vector6<f64>, w: &Vector6<f64>) -> Vector6<f64> {
+    let (a, b) = momentum_blocks(m, nu);
+    let w1: Vector3<f64> = w.fixed_rows::<3>(0).into_owned();
+    let w2: Vector3<f64> = w.fixed_rows::<3>(3).into_owned();
+    stack(-a.cross(&w2), -a.cross(&w1) - b.cross(&w2))
+}
+
+/// Linear and angular momentum blocks (a, b) = (M₁₁ν₁+M₁₂ν₂, M₂₁ν₁+M₂₂ν₂) = M ν split in two.
+fn momentum_blocks(m: &Matrix6<f64>, nu: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    let p = m * nu;
+    (
+        p.fixed_rows::<3>(0).into_owned(),
+        p.fixed_rows::<3>(3).into_owned(),
+    )
+}
+
+/// E5: D(ν) w with D(ν) = D_L + diag(D_Q ∘ |ν|).
+pub fn damping_force(
+    d_lin: &Vector6<f64>,
+    d_quad: &Vector6<f64>,
+    nu: &Vector6<f64>,
+    w: &Vector6<f64>,
+) -> Vector6<f64> {
+    (d_lin + d_quad.component_mul(&nu.abs())).component_mul(w)
+}
+
+/// E6: restoring forces and moments g(η) in {b} (MSS `gvect`), W weight, B buoyancy,
+/// r_g centre of gravity, r_b centre of buoyancy.
+pub fn gvect(
+    weight: f64,
+    buoyancy: f64,
+    theta: f64,
+    phi: f64,
+    r_g: &Vector3<f64>,
+    r_b: &Vector3<f64>,
+) -> Vector6<f64> {
+    let (sth, cth) = theta.sin_cos();
+    let (sphi, cphi) = phi.sin_cos();
+    let (w, b) = (weight, buoyancy);
+    let (xg, yg, zg) = (r_g[0], r_g[1], r_g[2]);
+    let (xb, yb, zb) = (r_b[0], r_b[1], r_b[2]);
+    Vector6::new(
+        (w - b) * sth,
+        -(w - b) * cth * sphi,
+        -(w - b) * cth * cphi,
+        -(yg * w - yb * b) * cth * cphi + (zg * w - zb * b) * cth * sphi,
+        (zg * w - zb * b) * sth + (xg * w - xb * b) * cth * cphi,
+        -(xg * w - xb * b) * cth * sphi - (yg * w - yb * b) * sth,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn smtrx_is_cross_product() {
+        let a = Vector3::new(1.0, -2.0, 0.5);
+        let b = Vector3::new(0.3, 0.7, -1.1);
+        assert!((smtrx(&a) * b - a.cross(&b)).norm() < 1e-15);
+    }
+
+    #[test]
+    fn coriolis_product_matches_matrix_and_is_skew() {
+        let mut m = rigid_body_mass_matrix(
+            20.0,
+            &Vector3::new(0.01, -0.02, 0.05),
+            &Matrix3::new(1.0, 0.1, 0.0, 0.1, 2.0, 0.05, 0.0, 0.05, 3.0),
+        );
+        m += Matrix6::from_diagonal(&Vector6::new(5.0, 6.0, 7.0, 0.5, 0.6, 0.7));
+        let nu = Vector6::new(0.3, -0.2, 0.1, 0.4, -0.5, 0.6);
+        let w = Vector6::new(1.0, 2.0, 3.0, -1.0, 0.5, 0.25);
+        let c = m2c(&m, &nu);
+        assert!((c + c.transpose()).norm() < 1e-14);
+        assert!((c * w - coriolis_force(&m, &nu, &w)).norm() < 1e-13);
+    }
+}

@@ -1,0 +1,280 @@
+//! Vehicle parameters (SPEC §2) and the derived rigid-body + hydrodynamic model that
+//! evaluates the equations of motion E1–E6.
+
+use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+
+use super::kinematics::{Jacobian, PitchSingularity};
+use super::kinetics::{coriolis_force, damping_force, gvect, rigid_body_mass_matrix, symmetrize};
+
+/// Physical parameters of a vehicle, as a user sets them (SI units, {b} frame, FRD).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Vehicle {
+    /// Dry mass m (kg).
+    pub mass: f64,
+    /// Water density ρ (kg/m³).
+    pub rho: f64,
+    /// Displaced volume ∇ (m³).
+    pub volume: f64,
+    /// Gravitational acceleration g (m/s²).
+    pub gravity: f64,
+    /// Centre of gravity r_g in {b} (m).
+    pub r_g: Vector3<f64>,
+    /// Centre of buoyancy r_b in {b} (m).
+    pub r_b: Vector3<f64>,
+    /// Inertia tensor about the centre of gravity I_g (kg·m²); symmetrised on use.
+    pub inertia: Matrix3<f64>,
+    /// Added mass M_A (kg, kg·m, kg·m²); symmetrised on use.
+    pub added_mass: Matrix6<f64>,
+    /// Linear damping D_L diagonal.
+    pub linear_damping: Vector6<f64>,
+    /// Quadratic damping D_Q diagonal.
+    pub quadratic_damping: Vector6<f64>,
+}
+
+impl Vehicle {
+    /// BlueROV2 Heavy after von Benzon et al. 2022 (J. Mar. Sci. Eng. 10, 1898).
+    pub fn bluerov2_heavy() -> Self {
+        Self {
+            mass: 13.5,
+            rho: 1000.0,
+            volume: 0.0134,
+            gravity: 9.82,
+            r_g: Vector3::zeros(),
+            r_b: Vector3::new(0.0, 0.0, -0.01),
+            inertia: Matrix3::from_diagonal(&Vector3::new(0.26, 0.23, 0.37)),
+            added_mass: Matrix6::from_diagonal(&Vector6::new(
+                6.36, 7.12, 18.68, 0.189, 0.135, 0.222,
+            )),
+            linear_damping: Vector6::new(13.7, 0.0, 33.0, 0.0, 0.8, 0.0),
+            quadratic_damping: Vector6::new(141.0, 217.0, 190.0, 1.19, 0.47, 1.5),
+        }
+    }
+
+    /// Work-class RexROV (UUV Simulator `uuv_descriptions`, after Berg 2012), in FRD.
+    pub fn rexrov() -> Self {
+        #[rustfmt::skip]
+        let added_mass = Matrix6::new(
+            779.79, -6.8773, -103.32, 8.5426, -165.54, -7.8033,
+            -6.8773, 1222.0, 51.29, 409.44, -5.8488, 62.726,
+            -103.32, 51.29, 3659.9, 6.1112, -386.42, 10.774,
+            8.5426, 409.44, 6.1112, 534.9, -10.027, 21.019,
+            -165.54, -5.8488, -386.42, -10.027, 842.69, -1.1162,
+            -7.8033, 62.726, 10.775, 21.019, -1.1162, 224.32,
+        );
+        Self {
+            mass: 1862.87,
+            rho: 1028.0,
+            volume: 1.83826,
+            gravity: 9.81,
+            r_g: Vector3::zeros(),
+            r_b: Vector3::new(0.0, 0.0, -0.3),
+            inertia: Matrix3::new(
+                525.39, -1.44, -33.41, -1.44, 794.2, 2.6, -33.41, 2.6, 691.23,
+            ),
+            added_mass,
+            linear_damping: Vector6::new(74.82, 69.48, 728.4, 268.8, 309.77, 105.0),
+            quadratic_damping: Vector6::new(748.22, 992.53, 1821.01, 672.0, 774.44, 523.27),
+        }
+    }
+
+    /// Weight W = m g (N).
+    pub fn weight(&self) -> f64 {
+        self.mass * self.gravity
+    }
+
+    /// Buoyancy B = ρ g ∇ (N).
+    pub fn buoyancy(&self) -> f64 {
+        self.rho * self.gravity * self.volume
+    }
+}
+
+impl Default for Vehicle {
+    fn default() -> Self {
+        Self::bluerov2_heavy()
+    }
+}
+
+/// Why a parameter set does not describe a vehicle the equations can simulate.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InvalidVehicle(pub String);
+
+impl std::fmt::Display for InvalidVehicle {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+/// The vehicle with its derived matrices, ready to evaluate E1–E6.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VehicleModel {
+    /// M = M_RB + M_A (E3), symmetric positive definite.
+    pub mass_matrix: Matrix6<f64>,
+    /// M⁻¹, precomputed once.
+    pub mass_matrix_inv: Matrix6<f64>,
+    pub linear_damping: Vector6<f64>,
+    pub quadratic_damping: Vector6<f64>,
+    pub weight: f64,
+    pub buoyancy: f64,
+    pub r_g: Vector3<f64>,
+    pub r_b: Vector3<f64>,
+}
+
+impl VehicleModel {
+    /// Checks the parameters and forms M (E3) and M⁻¹.
+    pub fn new(vehicle: &Vehicle) -> Result<Self, InvalidVehicle> {
+        let bad = |what: String| Err(InvalidVehicle(what));
+        if !(vehicle.mass > 0.0) {
+            return bad(format!("mass must be > 0 kg, got {}", vehicle.mass));
+        }
+        if !(vehicle.rho > 0.0) {
+            return bad(format!("water density must be > 0, got {}", vehicle.rho));
+        }
+        if !(vehicle.volume >= 0.0) {
+            return bad(format!("displaced volume must be >= 0, got {}", vehicle.volume));
+        }
+        if !(vehicle.gravity > 0.0) {
+            return bad(format!("gravity must be > 0, got {}", vehicle.gravity));
+        }
+        let all_finite = vehicle.r_g.iter().all(|x| x.is_finite())
+            && vehicle.r_b.iter().all(|x| x.is_finite())
+            && vehicle.inertia.iter().all(|x| x.is_finite())
+            && vehicle.added_mass.iter().all(|x| x.is_finite());
+        if !all_finite {
+            return bad("vehicle parameters must be finite".into());
+        }
+        for (name, d) in [
+            ("linear damping D_L", &vehicle.linear_damping),
+            ("quadratic damping D_Q", &vehicle.quadratic_damping),
+        ] {
+            if let Some(i) = d.iter().position(|x| !(*x >= 0.0 && x.is_finite())) {
+                return bad(format!("{name}[{}] must be finite and >= 0, got {}", i + 1, d[i]));
+            }
+        }
+        let inertia = (vehicle.inertia + vehicle.inertia.transpose()) * 0.5;
+        let mass_matrix = rigid_body_mass_matrix(vehicle.mass, &vehicle.r_g, &inertia)
+            + symmetrize(&vehicle.added_mass);
+        let Some(cholesky) = mass_matrix.cholesky() else {
+            return bad("M = M_RB + M_A is not positive definite".into());
+        };
+        Ok(Self {
+            mass_matrix,
+            mass_matrix_inv: cholesky.inverse(),
+            linear_damping: vehicle.linear_damping,
+            quadratic_damping: vehicle.quadratic_damping,
+            weight: vehicle.weight(),
+            buoyancy: vehicle.buoyancy(),
+            r_g: vehicle.r_g,
+            r_b: vehicle.r_b,
+        })
+    }
+
+    /// E4: C(ν) w.
+    pub fn coriolis_force(&self, nu: &Vector6<f64>, w: &Vector6<f64>) -> Vector6<f64> {
+        coriolis_force(&self.mass_matrix, nu, w)
+    }
+
+    /// E5: D(ν) w.
+    pub fn damping_force(&self, nu: &Vector6<f64>, w: &Vector6<f64>) -> Vector6<f64> {
+        damping_force(&self.linear_damping, &self.quadratic_damping, nu, w)
+    }
+
+    /// E6: g(η).
+    pub fn restoring_force(&self, eta: &Vector6<f64>) -> Vector6<f64> {
+        gvect(self.weight, self.buoyancy, eta[4], eta[3], &self.r_g, &self.r_b)
+    }
+
+    /// E2 solved for the body acceleration: ν̇ = M⁻¹ (τ − C(ν)ν − D(ν)ν − g(η)),
+    /// with `tau` the sum of all external forces τ + τ_d.
+    pub fn acceleration(
+        &self,
+        eta: &Vector6<f64>,
+        nu: &Vector6<f64>,
+        tau: &Vector6<f64>,
+    ) -> Vector6<f64> {
+        let internal =
+            self.coriolis_force(nu, nu) + self.damping_force(nu, nu) + self.restoring_force(eta);
+        self.mass_matrix_inv * (tau - internal)
+    }
+
+    /// E1 + E2: the state derivative ẋ = [J(η)ν; ν̇] of x = [η; ν].
+    pub fn state_derivative(
+        &self,
+        state: &PlantState,
+        tau: &Vector6<f64>,
+    ) -> Result<PlantState, PitchSingularity> {
+        let eta = state.eta();
+        let nu = state.nu();
+        let eta_dot = Jacobian::new(&eta)?.apply(&nu);
+        let nu_dot = self.acceleration(&eta, &nu, tau);
+        Ok(PlantState::from_parts(&eta_dot, &nu_dot))
+    }
+
+    /// Kinetic energy ½ νᵀ M ν (J).
+    pub fn kinetic_energy(&self, nu: &Vector6<f64>) -> f64 {
+        0.5 * nu.dot(&(self.mass_matrix * nu))
+    }
+}
+
+/// The plant state x = [η; ν] ∈ ℝ¹².
+pub type PlantState = nalgebra::SVector<f64, 12>;
+
+/// Splitting and joining x = [η; ν].
+pub trait StateParts {
+    fn from_parts(eta: &Vector6<f64>, nu: &Vector6<f64>) -> Self;
+    fn eta(&self) -> Vector6<f64>;
+    fn nu(&self) -> Vector6<f64>;
+}
+
+impl StateParts for PlantState {
+    fn from_parts(eta: &Vector6<f64>, nu: &Vector6<f64>) -> Self {
+        let mut x = PlantState::zeros();
+        x.fixed_rows_mut::<6>(0).copy_from(eta);
+        x.fixed_rows_mut::<6>(6).copy_from(nu);
+        x
+    }
+    fn eta(&self) -> Vector6<f64> {
+        self.fixed_rows::<6>(0).into_owned()
+    }
+    fn nu(&self) -> Vector6<f64> {
+        self.fixed_rows::<6>(6).into_owned()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mass_matrix_is_symmetric_positive_definite() {
+        for vehicle in [Vehicle::bluerov2_heavy(), Vehicle::rexrov()] {
+            let model = VehicleModel::new(&vehicle).unwrap();
+            let m = model.mass_matrix;
+            assert!((m - m.transpose()).norm() < 1e-12);
+            assert!(m.symmetric_eigenvalues().iter().all(|&l| l > 0.0));
+            assert!((m * model.mass_matrix_inv - Matrix6::identity()).norm() < 1e-10);
+        }
+    }
+
+    #[test]
+    fn bad_parameters_are_refused() {
+        let mut v = Vehicle::bluerov2_heavy();
+        v.mass = -1.0;
+        assert!(VehicleModel::new(&v).is_err());
+        let mut v = Vehicle::bluerov2_heavy();
+        v.added_mass[(2, 2)] = -100.0;
+        assert!(VehicleModel::new(&v).is_err());
+        let mut v = Vehicle::bluerov2_heavy();
+        v.quadratic_damping[0] = -1.0;
+        assert!(VehicleModel::new(&v).is_err());
+    }
+
+    #[test]
+    fn restoring_moment_rights_the_vehicle() {
+        // r_b above r_g (z up is negative): roll and pitch moments oppose the tilt.
+        let model = VehicleModel::new(&Vehicle::bluerov2_heavy()).unwrap();
+        let g = model.restoring_force(&Vector6::new(0.0, 0.0, 0.0, 0.2, -0.3, 0.0));
+        // g enters E2 on the left: the restoring moment on the vehicle is −g.
+        assert!(-g[3] < 0.0, "roll moment must oppose positive roll");
+        assert!(-g[4] > 0.0, "pitch moment must oppose negative pitch");
+    }
+}
