@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="RovPlant"
-  guid="{f21cce67-8ec5-5ec3-813f-c843fd1cc6e8}"
+  guid="{0a16dc5a-9e9c-51f3-a3c5-0aa202391138}"
   description="6-DOF ROV after Fossen (kinematics E1, kinetics E2-E6), BlueROV2 Heavy defaults"
   generationTool="rov-fmu 0.1.0"
   variableNamingConvention="structured"
@@ -541,7 +541,7 @@
     </ScalarVariable>
     <!-- 112 -->
     <ScalarVariable name="tolerance" valueReference="111" description="Relative and absolute error tolerance per sub-step (dopri45)" causality="parameter" variability="fixed">
-      <Real start="1e-10" min="0"/>
+      <Real start="1e-12" min="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -154,6 +154,14 @@ impl Model for RovPlant {
                 )),
                 StepFailure::NonFinite => StepError::Discard("the state became non-finite".into()),
             })?;
+        // A smooth right-hand side (φ = r = 0) can carry θ straight through ±90° without a
+        // stage landing on the singularity: a sign change of cos θ is the crossing.
+        let (theta_start, theta_end) = (self.state[4], next[4]);
+        if theta_start.cos().signum() != theta_end.cos().signum() {
+            return Err(StepError::Discard(format!(
+                "pitch θ crosses ±90° during the step ({theta_start:.6} -> {theta_end:.6} rad), where the Euler angles of E1 are singular"
+            )));
+        }
         self.state = next;
         self.integrator = integrator;
         Ok(())

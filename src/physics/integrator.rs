@@ -38,7 +38,7 @@ impl Default for Settings {
         Self {
             method: Method::DormandPrince45,
             max_step: 0.01,
-            tolerance: 1e-10,
+            tolerance: 1e-12,
         }
     }
 }

@@ -1,0 +1,80 @@
+//! Helpers shared by the integration tests: an in-process master over the Rust API of
+//! the co-simulation layer (the same code the C ABI calls).
+
+#![allow(dead_code)]
+
+use rov_fmu::fmi::{Instance, Logger, Model, Slave, Status};
+
+pub struct Sim {
+    pub instance: Box<dyn Slave>,
+}
+
+impl Sim {
+    pub fn new<M: Model>() -> Self {
+        Self { instance: Box::new(Instance::<M>::new(Logger::silent())) }
+    }
+
+    pub fn vr(&self, name: &str) -> u32 {
+        self.instance.info().by_name(name).unwrap_or_else(|| panic!("no variable {name}"))
+    }
+
+    pub fn set(&mut self, name: &str, value: f64) {
+        let vr = self.vr(name);
+        assert_eq!(self.instance.set_real(&[vr], &[value]), Ok(Status::Ok), "set {name}");
+    }
+
+    pub fn set_int(&mut self, name: &str, value: i32) {
+        let vr = self.vr(name);
+        assert_eq!(self.instance.set_integer(&[vr], &[value]), Ok(Status::Ok), "set {name}");
+    }
+
+    pub fn set6(&mut self, name: &str, values: &[f64]) {
+        for (i, v) in values.iter().enumerate() {
+            self.set(&format!("{name}[{}]", i + 1), *v);
+        }
+    }
+
+    pub fn get(&mut self, name: &str) -> f64 {
+        let vr = self.vr(name);
+        let mut out = [0.0];
+        assert_eq!(self.instance.get_real(&[vr], &mut out), Ok(Status::Ok), "get {name}");
+        out[0]
+    }
+
+    pub fn get6(&mut self, name: &str) -> [f64; 6] {
+        std::array::from_fn(|i| self.get(&format!("{name}[{}]", i + 1)))
+    }
+
+    pub fn initialize(&mut self, start: f64) {
+        assert_eq!(self.instance.setup_experiment(None, start, None), Ok(Status::Ok));
+        assert_eq!(self.instance.enter_initialization_mode(), Ok(Status::Ok));
+        assert_eq!(self.instance.exit_initialization_mode(), Ok(Status::Ok));
+    }
+
+    pub fn step(&mut self, t: f64, h: f64) {
+        assert_eq!(self.instance.do_step(t, h), Ok(Status::Ok), "step at t = {t}");
+    }
+}
+
+/// Builds the FMUs once per test binary with fmu-build and returns their folder.
+pub fn fmu_dir() -> std::path::PathBuf {
+    static BUILT: std::sync::OnceLock<std::path::PathBuf> = std::sync::OnceLock::new();
+    BUILT
+        .get_or_init(|| {
+            let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+            let out = root.join("target").join("fmu");
+            let status = std::process::Command::new(env!("CARGO"))
+                .args(["run", "--quiet", "--release", "-p", "fmu-build", "--", "--out"])
+                .arg(&out)
+                .current_dir(&root)
+                .status()
+                .expect("run fmu-build");
+            assert!(status.success(), "fmu-build failed");
+            out
+        })
+        .clone()
+}
+
+pub fn fmu_path(model: &str) -> std::path::PathBuf {
+    fmu_dir().join(format!("{model}.fmu"))
+}

@@ -1,0 +1,115 @@
+//! The packaged RovPlant.fmu loaded and stepped through the `fmi` crate (the import
+//! side), compared with the same plant run in-process.
+
+mod common;
+
+use common::{fmu_path, Sim};
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::traits::FmiImport;
+use rov_fmu::models::RovPlant;
+
+fn vr(import: &Fmi2Import, name: &str) -> u32 {
+    import
+        .model_description()
+        .model_variables
+        .variables
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("{name} not in modelDescription.xml"))
+        .value_reference
+}
+
+#[test]
+fn packaged_plant_matches_in_process_run() {
+    let import: Fmi2Import = fmi::import::from_path(fmu_path("RovPlant")).expect("import RovPlant.fmu");
+    assert_eq!(import.model_description().model_name, "RovPlant");
+    let mut fmu = import.instantiate_cs("plant", false, true).expect("instantiate");
+    let tau: Vec<u32> = (1..=6).map(|i| vr(&import, &format!("tau[{i}]"))).collect();
+    let eta: Vec<u32> = (1..=6).map(|i| vr(&import, &format!("eta[{i}]"))).collect();
+    let nu: Vec<u32> = (1..=6).map(|i| vr(&import, &format!("nu[{i}]"))).collect();
+    let eta0 = [-2.0, 8.0, -2.0, 0.1, -0.05, 0.3];
+    let eta0_vrs: Vec<u32> = (1..=6).map(|i| vr(&import, &format!("eta0[{i}]"))).collect();
+    let thrust = [20.0, -5.0, 8.0, 0.05, -0.05, 0.02];
+
+    fmu.setup_experiment(None, 0.0, Some(20.0)).unwrap();
+    fmu.enter_initialization_mode().unwrap();
+    fmu.set_real(&eta0_vrs, &eta0).unwrap();
+    fmu.exit_initialization_mode().unwrap();
+    fmu.set_real(&tau, &thrust).unwrap();
+
+    let mut sim = Sim::new::<RovPlant>();
+    sim.set6("eta0", &eta0);
+    sim.initialize(0.0);
+    sim.set6("tau", &thrust);
+
+    let h = 0.1;
+    for k in 0..200 {
+        let t = k as f64 * h;
+        fmu.do_step(t, h, true).unwrap();
+        sim.step(t, h);
+    }
+    let mut eta_fmu = [0.0; 6];
+    let mut nu_fmu = [0.0; 6];
+    fmu.get_real(&eta, &mut eta_fmu).unwrap();
+    fmu.get_real(&nu, &mut nu_fmu).unwrap();
+    let (eta_rust, nu_rust) = (sim.get6("eta"), sim.get6("nu"));
+    // Same code, same inputs, same IEEE arithmetic: the results agree to the bit.
+    assert_eq!(eta_fmu, eta_rust);
+    assert_eq!(nu_fmu, nu_rust);
+    let moved = ((eta_fmu[0] - eta0[0]).powi(2) + (eta_fmu[1] - eta0[1]).powi(2)).sqrt();
+    assert!(moved > 1.0, "thrust must move the vehicle: {eta_fmu:?}");
+    fmu.terminate().unwrap();
+}
+
+#[test]
+fn several_instances_are_independent() {
+    let import: Fmi2Import = fmi::import::from_path(fmu_path("RovPlant")).unwrap();
+    let tau1 = vr(&import, "tau[1]");
+    let x = vr(&import, "eta[1]");
+    let mut a = import.instantiate_cs("a", false, false).unwrap();
+    let mut b = import.instantiate_cs("b", false, false).unwrap();
+    for fmu in [&mut a, &mut b] {
+        fmu.setup_experiment(None, 0.0, None).unwrap();
+        fmu.enter_initialization_mode().unwrap();
+        fmu.exit_initialization_mode().unwrap();
+    }
+    a.set_real(&[tau1], &[30.0]).unwrap();
+    b.set_real(&[tau1], &[-30.0]).unwrap();
+    for k in 0..50 {
+        a.do_step(k as f64 * 0.1, 0.1, true).unwrap();
+        b.do_step(k as f64 * 0.1, 0.1, true).unwrap();
+    }
+    let (mut xa, mut xb) = ([0.0], [0.0]);
+    a.get_real(&[x], &mut xa).unwrap();
+    b.get_real(&[x], &mut xb).unwrap();
+    assert!(xa[0] > 0.5 && xb[0] < -0.5);
+    assert_eq!(xa[0], -xb[0], "mirror-image runs");
+}
+
+#[test]
+fn instances_in_threads_match_sequential_runs() {
+    let path = fmu_path("RovPlant");
+    let run = |thrust: f64| {
+        let import: Fmi2Import = fmi::import::from_path(&path).unwrap();
+        let (tau1, x) = (vr(&import, "tau[1]"), vr(&import, "eta[1]"));
+        let mut fmu = import.instantiate_cs("t", false, false).unwrap();
+        fmu.setup_experiment(None, 0.0, None).unwrap();
+        fmu.enter_initialization_mode().unwrap();
+        fmu.exit_initialization_mode().unwrap();
+        fmu.set_real(&[tau1], &[thrust]).unwrap();
+        for k in 0..100 {
+            fmu.do_step(k as f64 * 0.1, 0.1, true).unwrap();
+        }
+        let mut out = [0.0];
+        fmu.get_real(&[x], &mut out).unwrap();
+        out[0]
+    };
+    let thrusts = [5.0, 10.0, 15.0, 20.0];
+    let sequential: Vec<f64> = thrusts.iter().map(|&f| run(f)).collect();
+    let threaded: Vec<f64> = std::thread::scope(|s| {
+        let handles: Vec<_> = thrusts.iter().map(|&f| s.spawn(move || run(f))).collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    assert_eq!(sequential, threaded);
+}

@@ -1,0 +1,53 @@
+//! The checked-in modelDescription/*.xml files are exactly what the variable tables
+//! generate, and fmu-build output is reproducible.
+
+mod common;
+
+use rov_fmu::fmi::model_description_xml;
+use rov_fmu::models::catalogue;
+
+#[test]
+fn checked_in_descriptions_match_the_tables() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    for entry in catalogue() {
+        let info = (entry.info)();
+        let path = root.join("modelDescription").join(format!("{}.xml", info.model_identifier));
+        let checked_in = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        assert!(
+            checked_in == model_description_xml(info),
+            "{} is stale: run `cargo run -p fmu-build -- --update-model-descriptions` and review the diff",
+            path.display()
+        );
+    }
+}
+
+#[test]
+fn guids_are_distinct_and_follow_the_table() {
+    let guids: Vec<String> = catalogue().iter().map(|e| (e.info)().guid.clone()).collect();
+    for (i, g) in guids.iter().enumerate() {
+        assert!(g.starts_with('{') && g.ends_with('}') && g.len() == 38, "{g}");
+        assert!(!guids[..i].contains(g), "GUID {g} shared by two models");
+        let xml = model_description_xml((catalogue()[i].info)());
+        assert!(xml.contains(&format!("guid=\"{g}\"")));
+    }
+}
+
+#[test]
+fn fmu_build_is_reproducible() {
+    let first = common::fmu_dir();
+    let second = std::env::temp_dir().join(format!("rov-fmu-repro-{}", std::process::id()));
+    let status = std::process::Command::new(env!("CARGO"))
+        .args(["run", "--quiet", "--release", "-p", "fmu-build", "--", "--out"])
+        .arg(&second)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .status()
+        .unwrap();
+    assert!(status.success());
+    for entry in catalogue() {
+        let name = format!("{}.fmu", (entry.info)().model_identifier);
+        let a = std::fs::read(first.join(&name)).unwrap();
+        let b = std::fs::read(second.join(&name)).unwrap();
+        assert!(a == b, "{name} differs between two builds of the same sources");
+    }
+    let _ = std::fs::remove_dir_all(&second);
+}
