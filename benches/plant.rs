@@ -1,1 +1,154 @@
-fn main() {}
+//! RovPlant cost: the bare right-hand side (E1–E6) against one 0.1 s doStep through the
+//! C ABI of the real shared library, side by side in one run, with medians.
+//!
+//!     cargo bench --bench plant
+
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::ffi::CString;
+use std::hint::black_box;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::time::Instant;
+
+use fmi_sys::fmi2 as sys;
+use nalgebra::Vector6;
+use rov_fmu::fmi::{Instance, Logger, Model, Slave};
+use rov_fmu::models::RovPlant;
+use rov_fmu::physics::{PlantState, StateParts, Vehicle, VehicleModel};
+
+/// Counts heap allocations of this process (the in-process model, not the loaded .so).
+struct Counting;
+static ALLOCATIONS: AtomicU64 = AtomicU64::new(0);
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+/// Median over `samples` of the mean time per call of `f`, in ns.
+fn median_ns(samples: usize, calls: usize, mut f: impl FnMut()) -> f64 {
+    for _ in 0..calls {
+        f();
+    }
+    let mut times: Vec<f64> = (0..samples)
+        .map(|_| {
+            let start = Instant::now();
+            for _ in 0..calls {
+                f();
+            }
+            start.elapsed().as_nanos() as f64 / calls as f64
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    times[samples / 2]
+}
+
+fn main() {
+    let model = VehicleModel::new(&Vehicle::bluerov2_heavy()).unwrap();
+    let x = PlantState::from_parts(
+        &Vector6::new(-2.0, 8.0, -2.0, 0.1, -0.05, 0.3),
+        &Vector6::new(0.3, -0.1, 0.2, 0.05, -0.04, 0.1),
+    );
+    let tau = Vector6::new(20.0, -5.0, 8.0, 0.05, -0.05, 0.02);
+    let rhs_ns = median_ns(31, 20_000, || {
+        black_box(
+            model
+                .state_derivative(black_box(&x), black_box(&tau))
+                .unwrap(),
+        );
+    });
+
+    // Evaluations per 0.1 s step and allocations per step, from the in-process model.
+    let mut plant = Instance::<RovPlant>::new(Logger::silent());
+    plant.setup_experiment(None, 0.0, None).unwrap();
+    plant.enter_initialization_mode().unwrap();
+    plant.exit_initialization_mode().unwrap();
+    let tau_vrs: Vec<u32> = (1..=6)
+        .map(|i| RovPlant::info().by_name(&format!("tau[{i}]")).unwrap())
+        .collect();
+    let eta_vrs: Vec<u32> = (1..=6)
+        .map(|i| RovPlant::info().by_name(&format!("eta[{i}]")).unwrap())
+        .collect();
+    plant.set_real(&tau_vrs, tau.as_slice()).unwrap();
+    plant.do_step(0.0, 0.1).unwrap();
+    let evaluations_before = rhs_count(&plant);
+    let allocations_before = ALLOCATIONS.load(Ordering::Relaxed);
+    let mut out = [0.0; 6];
+    let steps = 100;
+    for k in 1..=steps {
+        plant.set_real(&tau_vrs, tau.as_slice()).unwrap();
+        plant.do_step(k as f64 * 0.1, 0.1).unwrap();
+        plant.get_real(&eta_vrs, &mut out).unwrap();
+    }
+    let allocations =
+        (ALLOCATIONS.load(Ordering::Relaxed) - allocations_before) as f64 / steps as f64;
+    let evaluations = (rhs_count(&plant) - evaluations_before) as f64 / steps as f64;
+
+    // One doStep of 0.1 s through the C ABI of the shared library.
+    common::fmu_dir();
+    let lib_path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/release/librov_fmu.so");
+    let lib = unsafe { sys::Fmi2Binding::new(lib_path) }.expect("load librov_fmu.so");
+    let callbacks = sys::fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    let guid = CString::new(RovPlant::info().guid.as_str()).unwrap();
+    let c = unsafe {
+        lib.fmi2Instantiate(
+            c"bench".as_ptr(),
+            sys::fmi2Type_fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &callbacks,
+            0,
+            0,
+        )
+    };
+    assert!(!c.is_null());
+    unsafe {
+        assert_eq!(lib.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
+        assert_eq!(lib.fmi2EnterInitializationMode(c), 0);
+        assert_eq!(lib.fmi2ExitInitializationMode(c), 0);
+        assert_eq!(lib.fmi2SetReal(c, tau_vrs.as_ptr(), 6, tau.as_ptr()), 0);
+    }
+    let mut t = 0.0;
+    let mut k = 0u64;
+    let step_ns = median_ns(31, 200, || {
+        let status = unsafe { lib.fmi2DoStep(c, t, 0.1, 1) };
+        assert_eq!(status, 0);
+        k += 1;
+        t = k as f64 * 0.1;
+    });
+    unsafe { lib.fmi2FreeInstance(c) };
+
+    let ratio = step_ns / (evaluations * rhs_ns);
+    println!();
+    println!("| measurement (median of 31 samples)               | value      |");
+    println!("|---------------------------------------------------|------------|");
+    println!("| right-hand side E1-E6, one evaluation             | {rhs_ns:>7.1} ns |");
+    println!(
+        "| RovPlant fmi2DoStep, h = 0.1 s, default settings  | {:>7.2} us |",
+        step_ns / 1000.0
+    );
+    println!("| right-hand-side evaluations per doStep            | {evaluations:>10.1} |");
+    println!("| doStep cost / (evaluations x right-hand side)     | {ratio:>10.2} |");
+    println!("| heap allocations per set + doStep + get           | {allocations:>10.1} |");
+    println!();
+    println!("target: ratio <= 3, no allocation per step");
+}
+
+fn rhs_count(plant: &Instance<RovPlant>) -> u64 {
+    plant.model().map(|m| m.rhs_evaluations()).unwrap_or(0)
+}

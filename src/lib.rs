@@ -7,6 +7,8 @@
 //! - [`models`]: each FMU's variable table and step logic behind the [`fmi::Model`] trait.
 
 #![deny(unsafe_code)]
+// `!(x > 0.0)` is deliberate throughout: it refuses NaN together with out-of-range values.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod fmi;
 pub mod models;

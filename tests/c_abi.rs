@@ -24,7 +24,10 @@ impl log::Log for Capture {
         true
     }
     fn log(&self, record: &log::Record) {
-        RECORDS.lock().unwrap().push((record.target().to_string(), record.args().to_string()));
+        RECORDS
+            .lock()
+            .unwrap()
+            .push((record.target().to_string(), record.args().to_string()));
     }
     fn flush(&self) {}
 }
@@ -38,7 +41,8 @@ fn library() -> &'static sys::Fmi2Binding {
     });
     LIB.get_or_init(|| {
         common::fmu_dir();
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/release/librov_fmu.so");
+        let path =
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/release/librov_fmu.so");
         unsafe { sys::Fmi2Binding::new(path) }.expect("load librov_fmu.so")
     })
 }
@@ -69,10 +73,22 @@ impl Raw {
         let cname = CString::new(name).unwrap();
         let guid = CString::new(RovPlant::info().guid.as_str()).unwrap();
         let c = unsafe {
-            lib.fmi2Instantiate(cname.as_ptr(), sys::fmi2Type_fmi2CoSimulation, guid.as_ptr(), c"file:///tmp".as_ptr(), CALLBACKS, 0, 0)
+            lib.fmi2Instantiate(
+                cname.as_ptr(),
+                sys::fmi2Type_fmi2CoSimulation,
+                guid.as_ptr(),
+                c"file:///tmp".as_ptr(),
+                CALLBACKS,
+                0,
+                0,
+            )
         };
         assert!(!c.is_null());
-        Self { lib, c, name: name.into() }
+        Self {
+            lib,
+            c,
+            name: name.into(),
+        }
     }
 
     fn initialized(name: &str) -> Self {
@@ -91,7 +107,13 @@ impl Raw {
 
     fn get(&self, name: &str) -> f64 {
         let mut v = [f64::NAN];
-        assert_eq!(unsafe { self.lib.fmi2GetReal(self.c, &Self::vr(name), 1, v.as_mut_ptr()) }, OK);
+        assert_eq!(
+            unsafe {
+                self.lib
+                    .fmi2GetReal(self.c, &Self::vr(name), 1, v.as_mut_ptr())
+            },
+            OK
+        );
         v[0]
     }
 
@@ -106,7 +128,8 @@ impl Raw {
     /// The log lines of this instance since the last call, emptied.
     fn take_log(&self) -> Vec<String> {
         let mut records = RECORDS.lock().unwrap();
-        let (mine, rest): (Vec<_>, Vec<_>) = records.drain(..).partition(|(who, _)| *who == self.name);
+        let (mine, rest): (Vec<_>, Vec<_>) =
+            records.drain(..).partition(|(who, _)| *who == self.name);
         *records = rest;
         mine.into_iter().map(|(_, m)| m).collect()
     }
@@ -115,7 +138,10 @@ impl Raw {
     fn expect(&self, status: sys::fmi2Status, expected: sys::fmi2Status, reason: &str) {
         assert_eq!(status, expected, "status for: {reason}");
         let log = self.take_log();
-        assert!(log.iter().any(|m| m.contains(reason)), "no log line containing {reason:?} in {log:?}");
+        assert!(
+            log.iter().any(|m| m.contains(reason)),
+            "no log line containing {reason:?} in {log:?}"
+        );
     }
 }
 
@@ -128,20 +154,44 @@ impl Drop for Raw {
 #[test]
 fn wrong_call_sequence_is_refused() {
     let raw = Raw::new("sequence");
-    raw.expect(raw.step(0.0, 0.1), ERROR, "fmi2DoStep is not allowed in state Instantiated");
-    raw.expect(unsafe { raw.lib.fmi2ExitInitializationMode(raw.c) }, ERROR, "not allowed in state Instantiated");
-    raw.expect(unsafe { raw.lib.fmi2Terminate(raw.c) }, ERROR, "fmi2Terminate is not allowed");
+    raw.expect(
+        raw.step(0.0, 0.1),
+        ERROR,
+        "fmi2DoStep is not allowed in state Instantiated",
+    );
+    raw.expect(
+        unsafe { raw.lib.fmi2ExitInitializationMode(raw.c) },
+        ERROR,
+        "not allowed in state Instantiated",
+    );
+    raw.expect(
+        unsafe { raw.lib.fmi2Terminate(raw.c) },
+        ERROR,
+        "fmi2Terminate is not allowed",
+    );
     unsafe {
         assert_eq!(raw.lib.fmi2SetupExperiment(raw.c, 0, 0.0, 0.0, 0, 0.0), OK);
         assert_eq!(raw.lib.fmi2EnterInitializationMode(raw.c), OK);
-        raw.expect(raw.lib.fmi2EnterInitializationMode(raw.c), ERROR, "not allowed in state InitializationMode");
+        raw.expect(
+            raw.lib.fmi2EnterInitializationMode(raw.c),
+            ERROR,
+            "not allowed in state InitializationMode",
+        );
         assert_eq!(raw.lib.fmi2ExitInitializationMode(raw.c), OK);
-        raw.expect(raw.lib.fmi2SetupExperiment(raw.c, 0, 0.0, 0.0, 0, 0.0), ERROR, "fmi2SetupExperiment is not allowed");
+        raw.expect(
+            raw.lib.fmi2SetupExperiment(raw.c, 0, 0.0, 0.0, 0, 0.0),
+            ERROR,
+            "fmi2SetupExperiment is not allowed",
+        );
     }
     assert_eq!(raw.step(0.0, 0.1), OK, "the next valid call works");
     unsafe {
         assert_eq!(raw.lib.fmi2Terminate(raw.c), OK);
-        raw.expect(raw.lib.fmi2DoStep(raw.c, 0.1, 0.1, 1), ERROR, "not allowed in state Terminated");
+        raw.expect(
+            raw.lib.fmi2DoStep(raw.c, 0.1, 0.1, 1),
+            ERROR,
+            "not allowed in state Terminated",
+        );
         assert_eq!(raw.lib.fmi2Reset(raw.c), OK);
     }
 }
@@ -151,20 +201,68 @@ fn unknown_and_wrong_type_references_are_refused() {
     let raw = Raw::initialized("references");
     let mut out = [1.5, 2.5];
     let vrs = [Raw::vr("eta[1]"), 99_999];
-    raw.expect(unsafe { raw.lib.fmi2GetReal(raw.c, vrs.as_ptr(), 2, out.as_mut_ptr()) }, ERROR, "unknown value reference 99999");
+    raw.expect(
+        unsafe {
+            raw.lib
+                .fmi2GetReal(raw.c, vrs.as_ptr(), 2, out.as_mut_ptr())
+        },
+        ERROR,
+        "unknown value reference 99999",
+    );
     assert_eq!(out, [1.5, 2.5], "nothing written on error");
     let tau = [Raw::vr("tau[1]"), 99_999];
-    raw.expect(unsafe { raw.lib.fmi2SetReal(raw.c, tau.as_ptr(), 2, [7.0, 8.0].as_ptr()) }, ERROR, "unknown value reference");
+    raw.expect(
+        unsafe {
+            raw.lib
+                .fmi2SetReal(raw.c, tau.as_ptr(), 2, [7.0, 8.0].as_ptr())
+        },
+        ERROR,
+        "unknown value reference",
+    );
     assert_eq!(raw.get("tau[1]"), 0.0, "no partial write");
     let mut i = [0];
-    raw.expect(unsafe { raw.lib.fmi2GetInteger(raw.c, &Raw::vr("tau[1]"), 1, i.as_mut_ptr()) }, ERROR, "is a Real, not a Integer");
-    raw.expect(unsafe { raw.lib.fmi2GetBoolean(raw.c, &Raw::vr("integrator"), 1, i.as_mut_ptr()) }, ERROR, "is a Enumeration, not a Boolean");
+    raw.expect(
+        unsafe {
+            raw.lib
+                .fmi2GetInteger(raw.c, &Raw::vr("tau[1]"), 1, i.as_mut_ptr())
+        },
+        ERROR,
+        "is a Real, not a Integer",
+    );
+    raw.expect(
+        unsafe {
+            raw.lib
+                .fmi2GetBoolean(raw.c, &Raw::vr("integrator"), 1, i.as_mut_ptr())
+        },
+        ERROR,
+        "is a Enumeration, not a Boolean",
+    );
     let mut s = [std::ptr::null::<std::ffi::c_char>()];
-    raw.expect(unsafe { raw.lib.fmi2GetString(raw.c, &0, 1, s.as_mut_ptr()) }, ERROR, "not a String");
-    raw.expect(raw.set("eta[1]", 1.0), ERROR, "only inputs and parameters can be set");
-    raw.expect(raw.set("m", 20.0), ERROR, "a fixed parameter can only be set before");
+    raw.expect(
+        unsafe { raw.lib.fmi2GetString(raw.c, &0, 1, s.as_mut_ptr()) },
+        ERROR,
+        "not a String",
+    );
+    raw.expect(
+        raw.set("eta[1]", 1.0),
+        ERROR,
+        "only inputs and parameters can be set",
+    );
+    raw.expect(
+        raw.set("m", 20.0),
+        ERROR,
+        "a fixed parameter can only be set before",
+    );
     let fresh = Raw::new("references-enum");
-    fresh.expect(unsafe { fresh.lib.fmi2SetInteger(fresh.c, &Raw::vr("integrator"), 1, &7) }, ERROR, "7 is not an item of IntegratorMethod");
+    fresh.expect(
+        unsafe {
+            fresh
+                .lib
+                .fmi2SetInteger(fresh.c, &Raw::vr("integrator"), 1, &7)
+        },
+        ERROR,
+        "7 is not an item of IntegratorMethod",
+    );
     assert_eq!(raw.set("tau[1]", 5.0), OK);
     assert_eq!(raw.step(0.0, 0.1), OK);
 }
@@ -186,20 +284,78 @@ fn null_pointers_are_refused() {
     let raw = Raw::initialized("nulls");
     let mut out = [0.0];
     unsafe {
-        raw.expect(raw.lib.fmi2GetReal(raw.c, std::ptr::null(), 1, out.as_mut_ptr()), ERROR, "vr is a null pointer");
-        raw.expect(raw.lib.fmi2GetReal(raw.c, &0, 1, std::ptr::null_mut()), ERROR, "value is a null pointer");
-        raw.expect(raw.lib.fmi2SetReal(raw.c, &0, 1, std::ptr::null()), ERROR, "value is a null pointer");
-        assert_eq!(raw.lib.fmi2GetReal(raw.c, std::ptr::null(), 0, std::ptr::null_mut()), OK, "nvr = 0 with null arrays");
+        raw.expect(
+            raw.lib
+                .fmi2GetReal(raw.c, std::ptr::null(), 1, out.as_mut_ptr()),
+            ERROR,
+            "vr is a null pointer",
+        );
+        raw.expect(
+            raw.lib.fmi2GetReal(raw.c, &0, 1, std::ptr::null_mut()),
+            ERROR,
+            "value is a null pointer",
+        );
+        raw.expect(
+            raw.lib.fmi2SetReal(raw.c, &0, 1, std::ptr::null()),
+            ERROR,
+            "value is a null pointer",
+        );
+        assert_eq!(
+            raw.lib
+                .fmi2GetReal(raw.c, std::ptr::null(), 0, std::ptr::null_mut()),
+            OK,
+            "nvr = 0 with null arrays"
+        );
         assert_eq!(raw.lib.fmi2DoStep(std::ptr::null_mut(), 0.0, 0.1, 1), ERROR);
-        assert_eq!(raw.lib.fmi2GetReal(std::ptr::null_mut(), &0, 1, out.as_mut_ptr()), ERROR);
-        raw.expect(raw.lib.fmi2GetFMUstate(raw.c, std::ptr::null_mut()), ERROR, "FMUstate is a null pointer");
-        raw.expect(raw.lib.fmi2SetDebugLogging(raw.c, 1, 1, std::ptr::null()), ERROR, "categories is a null pointer");
+        assert_eq!(
+            raw.lib
+                .fmi2GetReal(std::ptr::null_mut(), &0, 1, out.as_mut_ptr()),
+            ERROR
+        );
+        raw.expect(
+            raw.lib.fmi2GetFMUstate(raw.c, std::ptr::null_mut()),
+            ERROR,
+            "FMUstate is a null pointer",
+        );
+        raw.expect(
+            raw.lib.fmi2SetDebugLogging(raw.c, 1, 1, std::ptr::null()),
+            ERROR,
+            "categories is a null pointer",
+        );
         let mut t = 0.0;
-        raw.expect(raw.lib.fmi2GetRealStatus(raw.c, sys::fmi2StatusKind_fmi2LastSuccessfulTime, std::ptr::null_mut()), ERROR, "value is a null pointer");
-        assert_eq!(raw.lib.fmi2GetRealStatus(raw.c, sys::fmi2StatusKind_fmi2LastSuccessfulTime, &mut t), OK);
-        let null = raw.lib.fmi2Instantiate(c"x".as_ptr(), sys::fmi2Type_fmi2CoSimulation, std::ptr::null(), std::ptr::null(), CALLBACKS, 0, 0);
+        raw.expect(
+            raw.lib.fmi2GetRealStatus(
+                raw.c,
+                sys::fmi2StatusKind_fmi2LastSuccessfulTime,
+                std::ptr::null_mut(),
+            ),
+            ERROR,
+            "value is a null pointer",
+        );
+        assert_eq!(
+            raw.lib
+                .fmi2GetRealStatus(raw.c, sys::fmi2StatusKind_fmi2LastSuccessfulTime, &mut t),
+            OK
+        );
+        let null = raw.lib.fmi2Instantiate(
+            c"x".as_ptr(),
+            sys::fmi2Type_fmi2CoSimulation,
+            std::ptr::null(),
+            std::ptr::null(),
+            CALLBACKS,
+            0,
+            0,
+        );
         assert!(null.is_null());
-        let null = raw.lib.fmi2Instantiate(c"x".as_ptr(), sys::fmi2Type_fmi2CoSimulation, c"{x}".as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0);
+        let null = raw.lib.fmi2Instantiate(
+            c"x".as_ptr(),
+            sys::fmi2Type_fmi2CoSimulation,
+            c"{x}".as_ptr(),
+            std::ptr::null(),
+            std::ptr::null(),
+            0,
+            0,
+        );
         assert!(null.is_null());
     }
     assert_eq!(raw.step(0.0, 0.1), OK);
@@ -211,9 +367,17 @@ fn bad_steps_are_refused_and_time_kept() {
     raw.expect(raw.step(0.0, 0.0), ERROR, "must be finite and > 0");
     raw.expect(raw.step(0.0, -0.1), ERROR, "must be finite and > 0");
     raw.expect(raw.step(0.0, f64::NAN), ERROR, "must be finite and > 0");
-    raw.expect(raw.step(0.5, 0.1), ERROR, "does not match the instance's time 0");
+    raw.expect(
+        raw.step(0.5, 0.1),
+        ERROR,
+        "does not match the instance's time 0",
+    );
     assert_eq!(raw.step(0.0, 0.1), OK);
-    raw.expect(raw.step(0.0, 0.1), ERROR, "does not match the instance's time 0.1");
+    raw.expect(
+        raw.step(0.0, 0.1),
+        ERROR,
+        "does not match the instance's time 0.1",
+    );
     assert_eq!(raw.step(0.1, 0.05), OK, "variable step sizes");
 }
 
@@ -239,10 +403,17 @@ fn stepping_into_pitch_singularity_is_discarded() {
     let log = raw.take_log();
     assert!(log.iter().any(|m| m.contains("±90°")), "{log:?}");
     let theta = raw.get("eta[5]");
-    assert!(theta.is_finite() && theta < std::f64::consts::FRAC_PI_2, "last valid state kept: {theta}");
+    assert!(
+        theta.is_finite() && theta < std::f64::consts::FRAC_PI_2,
+        "last valid state kept: {theta}"
+    );
     let mut last = f64::NAN;
     unsafe {
-        assert_eq!(raw.lib.fmi2GetRealStatus(raw.c, sys::fmi2StatusKind_fmi2LastSuccessfulTime, &mut last), OK);
+        assert_eq!(
+            raw.lib
+                .fmi2GetRealStatus(raw.c, sys::fmi2StatusKind_fmi2LastSuccessfulTime, &mut last),
+            OK
+        );
     }
     assert!((last - t).abs() < 1e-12);
     raw.expect(raw.step(t, 0.05), ERROR, "not allowed in state StepFailed");
@@ -260,13 +431,25 @@ fn malformed_parameters_are_refused_until_fixed() {
         assert_eq!(raw.lib.fmi2EnterInitializationMode(raw.c), OK);
     }
     assert_eq!(raw.set("m", -1.0), OK);
-    raw.expect(unsafe { raw.lib.fmi2ExitInitializationMode(raw.c) }, ERROR, "mass must be > 0 kg");
+    raw.expect(
+        unsafe { raw.lib.fmi2ExitInitializationMode(raw.c) },
+        ERROR,
+        "mass must be > 0 kg",
+    );
     assert_eq!(raw.set("m", 13.5), OK);
     assert_eq!(raw.set("M_A[3,3]", -100.0), OK);
-    raw.expect(unsafe { raw.lib.fmi2ExitInitializationMode(raw.c) }, ERROR, "not positive definite");
+    raw.expect(
+        unsafe { raw.lib.fmi2ExitInitializationMode(raw.c) },
+        ERROR,
+        "not positive definite",
+    );
     assert_eq!(raw.set("M_A[3,3]", 18.68), OK);
     assert_eq!(raw.set("max_step", 0.0), OK);
-    raw.expect(unsafe { raw.lib.fmi2ExitInitializationMode(raw.c) }, ERROR, "max_step must be > 0");
+    raw.expect(
+        unsafe { raw.lib.fmi2ExitInitializationMode(raw.c) },
+        ERROR,
+        "max_step must be > 0",
+    );
     assert_eq!(raw.set("max_step", 0.01), OK);
     assert_eq!(unsafe { raw.lib.fmi2ExitInitializationMode(raw.c) }, OK);
     assert_eq!(raw.step(0.0, 0.1), OK);
@@ -277,23 +460,57 @@ fn logging_categories_and_unsupported_functions() {
     let raw = Raw::initialized("logging");
     unsafe {
         let bogus = [c"logNonsense".as_ptr()];
-        raw.expect(raw.lib.fmi2SetDebugLogging(raw.c, 1, 1, bogus.as_ptr()), ERROR, "unknown log category \"logNonsense\"");
+        raw.expect(
+            raw.lib.fmi2SetDebugLogging(raw.c, 1, 1, bogus.as_ptr()),
+            ERROR,
+            "unknown log category \"logNonsense\"",
+        );
         let calls = [c"logCalls".as_ptr()];
         assert_eq!(raw.lib.fmi2SetDebugLogging(raw.c, 1, 1, calls.as_ptr()), OK);
         assert_eq!(raw.step(0.0, 0.1), OK);
-        assert!(raw.take_log().iter().any(|m| m.contains("fmi2DoStep(t=0, h=0.1)")));
-        assert_eq!(raw.lib.fmi2SetDebugLogging(raw.c, 0, 0, std::ptr::null()), OK);
+        assert!(raw
+            .take_log()
+            .iter()
+            .any(|m| m.contains("fmi2DoStep(t=0, h=0.1)")));
+        assert_eq!(
+            raw.lib.fmi2SetDebugLogging(raw.c, 0, 0, std::ptr::null()),
+            OK
+        );
         assert_eq!(raw.step(0.1, 0.1), OK);
         assert!(raw.take_log().is_empty(), "all categories off");
-        assert_eq!(raw.lib.fmi2SetDebugLogging(raw.c, 1, 0, std::ptr::null()), OK);
+        assert_eq!(
+            raw.lib.fmi2SetDebugLogging(raw.c, 1, 0, std::ptr::null()),
+            OK
+        );
         raw.take_log();
         raw.expect(raw.lib.fmi2SetTime(raw.c, 0.0), ERROR, "co-simulation only");
-        raw.expect(raw.lib.fmi2CancelStep(raw.c), ERROR, "never a step to cancel");
+        raw.expect(
+            raw.lib.fmi2CancelStep(raw.c),
+            ERROR,
+            "never a step to cancel",
+        );
         let mut size = 0usize;
-        raw.expect(raw.lib.fmi2SerializedFMUstateSize(raw.c, std::ptr::null_mut(), &mut size), ERROR, "does not serialize");
-        raw.expect(raw.lib.fmi2SetRealInputDerivatives(raw.c, &0, 1, &1, &0.0), ERROR, "canInterpolateInputs");
-        assert_eq!(CStr::from_ptr(raw.lib.fmi2GetVersion()).to_str().unwrap(), "2.0");
-        assert_eq!(CStr::from_ptr(raw.lib.fmi2GetTypesPlatform()).to_str().unwrap(), "default");
+        raw.expect(
+            raw.lib
+                .fmi2SerializedFMUstateSize(raw.c, std::ptr::null_mut(), &mut size),
+            ERROR,
+            "does not serialize",
+        );
+        raw.expect(
+            raw.lib.fmi2SetRealInputDerivatives(raw.c, &0, 1, &1, &0.0),
+            ERROR,
+            "canInterpolateInputs",
+        );
+        assert_eq!(
+            CStr::from_ptr(raw.lib.fmi2GetVersion()).to_str().unwrap(),
+            "2.0"
+        );
+        assert_eq!(
+            CStr::from_ptr(raw.lib.fmi2GetTypesPlatform())
+                .to_str()
+                .unwrap(),
+            "default"
+        );
     }
 }
 
@@ -307,15 +524,27 @@ fn fmu_state_round_trip_and_rollback() {
     assert_eq!(raw.step(0.1, 0.1), OK);
     let first = raw.get("eta[1]");
     unsafe { assert_eq!(raw.lib.fmi2SetFMUstate(raw.c, saved), OK) };
-    raw.expect(raw.step(0.2, 0.1), ERROR, "does not match the instance's time 0.1");
+    raw.expect(
+        raw.step(0.2, 0.1),
+        ERROR,
+        "does not match the instance's time 0.1",
+    );
     assert_eq!(raw.step(0.1, 0.1), OK);
     assert_eq!(raw.get("eta[1]"), first, "bit-identical after rollback");
     unsafe {
         assert_eq!(raw.lib.fmi2FreeFMUstate(raw.c, &mut saved), OK);
         assert!(saved.is_null());
         let mut stale = 0x1234usize as sys::fmi2FMUstate;
-        raw.expect(raw.lib.fmi2FreeFMUstate(raw.c, &mut stale), ERROR, "not a state returned by fmi2GetFMUstate");
-        raw.expect(raw.lib.fmi2SetFMUstate(raw.c, stale), ERROR, "not a state returned by fmi2GetFMUstate");
+        raw.expect(
+            raw.lib.fmi2FreeFMUstate(raw.c, &mut stale),
+            ERROR,
+            "not a state returned by fmi2GetFMUstate",
+        );
+        raw.expect(
+            raw.lib.fmi2SetFMUstate(raw.c, stale),
+            ERROR,
+            "not a state returned by fmi2GetFMUstate",
+        );
     }
 }
 
@@ -343,12 +572,32 @@ fn instantiate_refuses_model_exchange_and_unknown_guid() {
     let lib = library();
     let guid = CString::new(RovPlant::info().guid.as_str()).unwrap();
     unsafe {
-        let me = lib.fmi2Instantiate(c"me".as_ptr(), sys::fmi2Type_fmi2ModelExchange, guid.as_ptr(), std::ptr::null(), CALLBACKS, 0, 0);
+        let me = lib.fmi2Instantiate(
+            c"me".as_ptr(),
+            sys::fmi2Type_fmi2ModelExchange,
+            guid.as_ptr(),
+            std::ptr::null(),
+            CALLBACKS,
+            0,
+            0,
+        );
         assert!(me.is_null());
-        let other = lib.fmi2Instantiate(c"guid".as_ptr(), sys::fmi2Type_fmi2CoSimulation, c"{not-ours}".as_ptr(), std::ptr::null(), CALLBACKS, 0, 0);
+        let other = lib.fmi2Instantiate(
+            c"guid".as_ptr(),
+            sys::fmi2Type_fmi2CoSimulation,
+            c"{not-ours}".as_ptr(),
+            std::ptr::null(),
+            CALLBACKS,
+            0,
+            0,
+        );
         assert!(other.is_null());
     }
     let records = RECORDS.lock().unwrap();
-    assert!(records.iter().any(|(who, m)| who == "me" && m.contains("co-simulation only")));
-    assert!(records.iter().any(|(who, m)| who == "guid" && m.contains("matches none of this library's models")));
+    assert!(records
+        .iter()
+        .any(|(who, m)| who == "me" && m.contains("co-simulation only")));
+    assert!(records
+        .iter()
+        .any(|(who, m)| who == "guid" && m.contains("matches none of this library's models")));
 }

@@ -22,14 +22,19 @@ fn vr(import: &Fmi2Import, name: &str) -> u32 {
 
 #[test]
 fn packaged_plant_matches_in_process_run() {
-    let import: Fmi2Import = fmi::import::from_path(fmu_path("RovPlant")).expect("import RovPlant.fmu");
+    let import: Fmi2Import =
+        fmi::import::from_path(fmu_path("RovPlant")).expect("import RovPlant.fmu");
     assert_eq!(import.model_description().model_name, "RovPlant");
-    let mut fmu = import.instantiate_cs("plant", false, true).expect("instantiate");
+    let mut fmu = import
+        .instantiate_cs("plant", false, true)
+        .expect("instantiate");
     let tau: Vec<u32> = (1..=6).map(|i| vr(&import, &format!("tau[{i}]"))).collect();
     let eta: Vec<u32> = (1..=6).map(|i| vr(&import, &format!("eta[{i}]"))).collect();
     let nu: Vec<u32> = (1..=6).map(|i| vr(&import, &format!("nu[{i}]"))).collect();
     let eta0 = [-2.0, 8.0, -2.0, 0.1, -0.05, 0.3];
-    let eta0_vrs: Vec<u32> = (1..=6).map(|i| vr(&import, &format!("eta0[{i}]"))).collect();
+    let eta0_vrs: Vec<u32> = (1..=6)
+        .map(|i| vr(&import, &format!("eta0[{i}]")))
+        .collect();
     let thrust = [20.0, -5.0, 8.0, 0.05, -0.05, 0.02];
 
     fmu.setup_experiment(None, 0.0, Some(20.0)).unwrap();

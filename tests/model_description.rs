@@ -11,8 +11,11 @@ fn checked_in_descriptions_match_the_tables() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     for entry in catalogue() {
         let info = (entry.info)();
-        let path = root.join("modelDescription").join(format!("{}.xml", info.model_identifier));
-        let checked_in = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let path = root
+            .join("modelDescription")
+            .join(format!("{}.xml", info.model_identifier));
+        let checked_in =
+            std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         assert!(
             checked_in == model_description_xml(info),
             "{} is stale: run `cargo run -p fmu-build -- --update-model-descriptions` and review the diff",
@@ -23,9 +26,15 @@ fn checked_in_descriptions_match_the_tables() {
 
 #[test]
 fn guids_are_distinct_and_follow_the_table() {
-    let guids: Vec<String> = catalogue().iter().map(|e| (e.info)().guid.clone()).collect();
+    let guids: Vec<String> = catalogue()
+        .iter()
+        .map(|e| (e.info)().guid.clone())
+        .collect();
     for (i, g) in guids.iter().enumerate() {
-        assert!(g.starts_with('{') && g.ends_with('}') && g.len() == 38, "{g}");
+        assert!(
+            g.starts_with('{') && g.ends_with('}') && g.len() == 38,
+            "{g}"
+        );
         assert!(!guids[..i].contains(g), "GUID {g} shared by two models");
         let xml = model_description_xml((catalogue()[i].info)());
         assert!(xml.contains(&format!("guid=\"{g}\"")));
@@ -37,7 +46,15 @@ fn fmu_build_is_reproducible() {
     let first = common::fmu_dir();
     let second = std::env::temp_dir().join(format!("rov-fmu-repro-{}", std::process::id()));
     let status = std::process::Command::new(env!("CARGO"))
-        .args(["run", "--quiet", "--release", "-p", "fmu-build", "--", "--out"])
+        .args([
+            "run",
+            "--quiet",
+            "--release",
+            "-p",
+            "fmu-build",
+            "--",
+            "--out",
+        ])
         .arg(&second)
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .status()
@@ -47,7 +64,10 @@ fn fmu_build_is_reproducible() {
         let name = format!("{}.fmu", (entry.info)().model_identifier);
         let a = std::fs::read(first.join(&name)).unwrap();
         let b = std::fs::read(second.join(&name)).unwrap();
-        assert!(a == b, "{name} differs between two builds of the same sources");
+        assert!(
+            a == b,
+            "{name} differs between two builds of the same sources"
+        );
     }
     let _ = std::fs::remove_dir_all(&second);
 }

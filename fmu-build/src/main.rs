@@ -38,9 +38,11 @@ fn build_library(root: &Path) -> Result<PathBuf, String> {
     if !status.success() {
         return Err(format!("cargo build failed ({status})"));
     }
-    let library = target_dir(root)
-        .join("release")
-        .join(format!("{}rov_fmu{}", std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX));
+    let library = target_dir(root).join("release").join(format!(
+        "{}rov_fmu{}",
+        std::env::consts::DLL_PREFIX,
+        std::env::consts::DLL_SUFFIX
+    ));
     if library.is_file() {
         Ok(library)
     } else {
@@ -60,7 +62,10 @@ fn platform_folder() -> Result<&'static str, String> {
 }
 
 fn html_escape(text: &str) -> String {
-    text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 /// documentation/index.html: what the FMU is and its variables, from the same table.
@@ -109,18 +114,31 @@ fn pack(info: &ModelInfo, library: &[u8], out: &Path) -> Result<PathBuf, String>
         .last_modified_time(zip::DateTime::default())
         .unix_permissions(0o644);
     let entries = [
-        ("modelDescription.xml".to_string(), model_description_xml(info).into_bytes()),
         (
-            format!("binaries/{}/{}{}", platform_folder()?, info.model_identifier, std::env::consts::DLL_SUFFIX),
+            "modelDescription.xml".to_string(),
+            model_description_xml(info).into_bytes(),
+        ),
+        (
+            format!(
+                "binaries/{}/{}{}",
+                platform_folder()?,
+                info.model_identifier,
+                std::env::consts::DLL_SUFFIX
+            ),
             library.to_vec(),
         ),
-        ("documentation/index.html".to_string(), documentation(info).into_bytes()),
+        (
+            "documentation/index.html".to_string(),
+            documentation(info).into_bytes(),
+        ),
     ];
     for (name, bytes) in entries {
-        zip.start_file(name.as_str(), options).map_err(|e| format!("{name}: {e}"))?;
+        zip.start_file(name.as_str(), options)
+            .map_err(|e| format!("{name}: {e}"))?;
         zip.write_all(&bytes).map_err(|e| format!("{name}: {e}"))?;
     }
-    zip.finish().map_err(|e| format!("{}: {e}", path.display()))?;
+    zip.finish()
+        .map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(path)
 }
 
@@ -144,8 +162,11 @@ fn run() -> Result<(), String> {
     if update_descriptions {
         for entry in &catalogue {
             let info = (entry.info)();
-            let path = root.join("modelDescription").join(format!("{}.xml", info.model_identifier));
-            std::fs::write(&path, model_description_xml(info)).map_err(|e| format!("{}: {e}", path.display()))?;
+            let path = root
+                .join("modelDescription")
+                .join(format!("{}.xml", info.model_identifier));
+            std::fs::write(&path, model_description_xml(info))
+                .map_err(|e| format!("{}: {e}", path.display()))?;
             println!("wrote {}", path.display());
         }
         return Ok(());

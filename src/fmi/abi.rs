@@ -32,7 +32,9 @@ struct SavedState {
 static LIVE_COMPONENTS: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
 static LIVE_STATES: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
 
-fn registry(set: &'static Mutex<BTreeSet<usize>>) -> std::sync::MutexGuard<'static, BTreeSet<usize>> {
+fn registry(
+    set: &'static Mutex<BTreeSet<usize>>,
+) -> std::sync::MutexGuard<'static, BTreeSet<usize>> {
     // A panic never happens while the lock is held, but do not let one poison the FMU.
     set.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
 }
@@ -68,9 +70,11 @@ fn with_instance(
     match catch_unwind(AssertUnwindSafe(|| f(&mut *slave))) {
         Ok(Ok(s)) => status(s),
         Ok(Err(FmiError { status: s, message })) => {
-            slave
-                .logger()
-                .log(s, Category::for_status(s), &format!("{function}: {message}"));
+            slave.logger().log(
+                s,
+                Category::for_status(s),
+                &format!("{function}: {message}"),
+            );
             status(s)
         }
         Err(payload) => {
@@ -79,7 +83,9 @@ fn with_instance(
             slave.logger().log(
                 Status::Error,
                 Category::StatusError,
-                &format!("{function}: internal error ({message}); the instance must be reset or freed"),
+                &format!(
+                    "{function}: internal error ({message}); the instance must be reset or freed"
+                ),
             );
             status(Status::Error)
         }
@@ -169,14 +175,20 @@ pub unsafe extern "C" fn fmi2Instantiate(
             logging_on != 0,
         );
         let refuse = |why: String| {
-            logger.log(Status::Error, Category::StatusError, &format!("fmi2Instantiate: {why}"));
+            logger.log(
+                Status::Error,
+                Category::StatusError,
+                &format!("fmi2Instantiate: {why}"),
+            );
             std::ptr::null_mut()
         };
         if let Err(e) = name {
             return refuse(e.message);
         }
         if fmu_type != sys::fmi2Type_fmi2CoSimulation {
-            return refuse("this FMU supports co-simulation only (fmuType = fmi2CoSimulation)".into());
+            return refuse(
+                "this FMU supports co-simulation only (fmuType = fmi2CoSimulation)".into(),
+            );
         }
         let guid = match unsafe { string(guid, "fmuGUID") } {
             Ok(g) => g,
@@ -253,12 +265,16 @@ pub extern "C" fn fmi2SetupExperiment(
 
 #[no_mangle]
 pub extern "C" fn fmi2EnterInitializationMode(c: sys::fmi2Component) -> sys::fmi2Status {
-    with_instance(c, "fmi2EnterInitializationMode", |s| s.enter_initialization_mode())
+    with_instance(c, "fmi2EnterInitializationMode", |s| {
+        s.enter_initialization_mode()
+    })
 }
 
 #[no_mangle]
 pub extern "C" fn fmi2ExitInitializationMode(c: sys::fmi2Component) -> sys::fmi2Status {
-    with_instance(c, "fmi2ExitInitializationMode", |s| s.exit_initialization_mode())
+    with_instance(c, "fmi2ExitInitializationMode", |s| {
+        s.exit_initialization_mode()
+    })
 }
 
 #[no_mangle]
@@ -441,7 +457,9 @@ pub unsafe extern "C" fn fmi2SetFMUstate(
 ) -> sys::fmi2Status {
     with_instance(c, "fmi2SetFMUstate", |s| {
         if state.is_null() || !registry(&LIVE_STATES).contains(&(state as usize)) {
-            return Err(fail("FMUstate is not a state returned by fmi2GetFMUstate (or was freed)"));
+            return Err(fail(
+                "FMUstate is not a state returned by fmi2GetFMUstate (or was freed)",
+            ));
         }
         // SAFETY: registered, so a live SavedState.
         let saved = unsafe { &*(state as *const SavedState) };
@@ -466,7 +484,9 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
             return Ok(Status::Ok);
         }
         if !registry(&LIVE_STATES).remove(&(saved as usize)) {
-            return Err(fail("FMUstate is not a state returned by fmi2GetFMUstate (or was freed already)"));
+            return Err(fail(
+                "FMUstate is not a state returned by fmi2GetFMUstate (or was freed already)",
+            ));
         }
         // SAFETY: it was registered, so it came from Box::into_raw and is freed once.
         drop(unsafe { Box::from_raw(saved as *mut SavedState) });
@@ -479,7 +499,8 @@ fn unsupported(c: sys::fmi2Component, function: &str, why: &str) -> sys::fmi2Sta
     with_instance(c, function, |_| Err(fail(why.to_string())))
 }
 
-const NO_SERIALIZATION: &str = "this FMU does not serialize its state (canSerializeFMUstate = false)";
+const NO_SERIALIZATION: &str =
+    "this FMU does not serialize its state (canSerializeFMUstate = false)";
 
 #[no_mangle]
 pub extern "C" fn fmi2SerializedFMUstateSize(
@@ -605,7 +626,9 @@ fn query_status(
         if store(answer) {
             Ok(Status::Ok)
         } else {
-            Err(fail(format!("{kind:?} is not available through {function}")))
+            Err(fail(format!(
+                "{kind:?} is not available through {function}"
+            )))
         }
     })
 }
@@ -661,13 +684,19 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     kind: sys::fmi2StatusKind,
     value: *mut sys::fmi2Boolean,
 ) -> sys::fmi2Status {
-    query_status(c, "fmi2GetBooleanStatus", kind, value.is_null(), |v| match v {
-        StatusValue::Boolean(b) => {
-            unsafe { *value = b as sys::fmi2Boolean };
-            true
-        }
-        _ => false,
-    })
+    query_status(
+        c,
+        "fmi2GetBooleanStatus",
+        kind,
+        value.is_null(),
+        |v| match v {
+            StatusValue::Boolean(b) => {
+                unsafe { *value = b as sys::fmi2Boolean };
+                true
+            }
+            _ => false,
+        },
+    )
 }
 
 #[no_mangle]

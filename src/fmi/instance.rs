@@ -31,7 +31,13 @@ const ANY_LIVE: &[State] = &[
     Terminated,
     Error,
 ];
-const READABLE: &[State] = &[InitializationMode, StepComplete, StepFailed, Terminated, Error];
+const READABLE: &[State] = &[
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+];
 const WRITABLE: &[State] = &[Instantiated, InitializationMode, StepComplete];
 
 /// What fmi2GetStatus & co. ask for.
@@ -48,7 +54,12 @@ pub trait Slave: Send {
     fn info(&self) -> &'static ModelInfo;
     fn logger(&self) -> &Logger;
     fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> FmiResult;
-    fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> FmiResult;
+    fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> FmiResult;
     fn enter_initialization_mode(&mut self) -> FmiResult;
     fn exit_initialization_mode(&mut self) -> FmiResult;
     fn terminate(&mut self) -> FmiResult;
@@ -126,6 +137,11 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// The model, once the parameters have been read.
+    pub fn model(&self) -> Option<&M> {
+        self.model.as_ref()
+    }
+
     fn require(&self, allowed: &[State], function: &str) -> FmiResult<()> {
         if allowed.contains(&self.state) {
             Ok(())
@@ -163,10 +179,15 @@ impl<M: Model> Instance<M> {
             }
             if write && !v.settable(initialized) {
                 let why = match v.causality {
-                    Causality::Parameter => "a fixed parameter can only be set before fmi2ExitInitializationMode",
+                    Causality::Parameter => {
+                        "a fixed parameter can only be set before fmi2ExitInitializationMode"
+                    }
                     _ => "only inputs and parameters can be set",
                 };
-                return Err(error(format!("cannot set {} (value reference {vr}): {why}", v.name)));
+                return Err(error(format!(
+                    "cannot set {} (value reference {vr}): {why}",
+                    v.name
+                )));
             }
         }
         Ok(())
@@ -190,12 +211,9 @@ impl<M: Model> Instance<M> {
         self.ensure_model()?;
         let time = self.time;
         let model = self.model.as_ref().expect("ensured above");
-        // Evaluate into a copy so that a failure leaves the outputs as they were.
-        let mut values = self.values.clone();
         model
-            .evaluate(&mut values, time)
+            .evaluate(&mut self.values, time)
             .map_err(|why| error(format!("cannot evaluate outputs at t = {time}: {why}")))?;
-        self.values = values;
         self.outputs_current = true;
         Ok(())
     }
@@ -210,17 +228,17 @@ impl<M: Model> Instance<M> {
         self.require(WRITABLE, "fmi2Set*")?;
         self.check_references(vrs, base, true)?;
         let info = M::info();
-        let mut converted = Vec::with_capacity(vrs.len());
+        // Two passes: every value is checked before the first one is written.
         for (&vr, &value) in vrs.iter().zip(values) {
             let v = &info.variables[vr as usize];
-            let x = convert(value, &v.kind).map_err(|why| {
-                error(format!("{} (value reference {vr}): {why}", v.name))
-            })?;
-            converted.push(x);
+            convert(value, &v.kind)
+                .map_err(|why| error(format!("{} (value reference {vr}): {why}", v.name)))?;
         }
         let mut parameter_changed = false;
-        for (&vr, x) in vrs.iter().zip(converted) {
-            parameter_changed |= info.variables[vr as usize].causality == Causality::Parameter;
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let v = &info.variables[vr as usize];
+            parameter_changed |= v.causality == Causality::Parameter;
+            let x = convert(value, &v.kind).expect("checked in the first pass");
             self.values.set_real(vr, x);
         }
         if parameter_changed {
@@ -281,15 +299,24 @@ impl<M: Model> Slave for Instance<M> {
         Ok(Status::Ok)
     }
 
-    fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> FmiResult {
+    fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> FmiResult {
         self.require(&[Instantiated], "fmi2SetupExperiment")?;
-        self.trace(|| format!("fmi2SetupExperiment(tolerance={tolerance:?}, start={start}, stop={stop:?})"));
+        self.trace(|| {
+            format!("fmi2SetupExperiment(tolerance={tolerance:?}, start={start}, stop={stop:?})")
+        });
         if !start.is_finite() {
             return Err(error(format!("start time must be finite, got {start}")));
         }
         if let Some(stop) = stop {
             if !(stop >= start) {
-                return Err(error(format!("stop time {stop} is before the start time {start}")));
+                return Err(error(format!(
+                    "stop time {stop} is before the start time {start}"
+                )));
             }
         }
         if let Some(tol) = tolerance {
@@ -373,8 +400,16 @@ impl<M: Model> Slave for Instance<M> {
         self.trace(|| format!("fmi2SetInteger(vr={vrs:?}, value={values:?})"));
         self.write(vrs, values, BaseType::Integer, |x, kind| match kind {
             Kind::Enumeration(e) if !e.contains(x) => {
-                let items: Vec<String> = e.items.iter().map(|(n, v, _)| format!("{v} = {n}")).collect();
-                Err(format!("{x} is not an item of {} ({})", e.name, items.join(", ")))
+                let items: Vec<String> = e
+                    .items
+                    .iter()
+                    .map(|(n, v, _)| format!("{v} = {n}"))
+                    .collect();
+                Err(format!(
+                    "{x} is not an item of {} ({})",
+                    e.name,
+                    items.join(", ")
+                ))
             }
             _ => Ok(x as f64),
         })
@@ -382,7 +417,9 @@ impl<M: Model> Slave for Instance<M> {
 
     fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> FmiResult {
         self.trace(|| format!("fmi2SetBoolean(vr={vrs:?}, value={values:?})"));
-        self.write(vrs, values, BaseType::Boolean, |x, _| Ok(if x != 0 { 1.0 } else { 0.0 }))
+        self.write(vrs, values, BaseType::Boolean, |x, _| {
+            Ok(if x != 0 { 1.0 } else { 0.0 })
+        })
     }
 
     fn check_string_access(&mut self, vrs: &[u32], write: bool) -> FmiResult {
@@ -419,7 +456,10 @@ impl<M: Model> Slave for Instance<M> {
             }
         }
         let values = &self.values;
-        let model = self.model.as_mut().expect("a model exists after initialization");
+        let model = self
+            .model
+            .as_mut()
+            .expect("a model exists after initialization");
         match model.step(values, t, h) {
             Ok(()) => {
                 self.time = t + h;
@@ -432,10 +472,15 @@ impl<M: Model> Slave for Instance<M> {
                 self.last_step_status = Status::Discard;
                 Err(FmiError::new(
                     Status::Discard,
-                    format!("step from t = {t} by {h} s discarded, state kept at t = {}: {why}", self.time),
+                    format!(
+                        "step from t = {t} by {h} s discarded, state kept at t = {}: {why}",
+                        self.time
+                    ),
                 ))
             }
-            Err(StepError::Error(why)) => Err(error(format!("step from t = {t} by {h} s failed: {why}"))),
+            Err(StepError::Error(why)) => {
+                Err(error(format!("step from t = {t} by {h} s failed: {why}")))
+            }
         }
     }
 

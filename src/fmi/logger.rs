@@ -24,7 +24,10 @@ pub const CATEGORIES: [(&str, &str); 5] = [
         "logStatusFatal",
         "Calls that return fmi2Fatal (on unless switched off)",
     ),
-    ("logCalls", "Every FMI call and its arguments (debug logging)"),
+    (
+        "logCalls",
+        "Every FMI call and its arguments (debug logging)",
+    ),
 ];
 
 /// Index into [`CATEGORIES`].
@@ -77,8 +80,7 @@ impl Logger {
         Self {
             callback,
             environment: environment as usize,
-            instance_name: CString::new(instance_name.replace('\0', " "))
-                .unwrap_or_default(),
+            instance_name: CString::new(instance_name.replace('\0', " ")).unwrap_or_default(),
             enabled,
         }
     }
@@ -90,7 +92,11 @@ impl Logger {
 
     /// fmi2SetDebugLogging: with no categories all of them are switched; an unknown
     /// name refuses the whole call and changes nothing.
-    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Result<(), String> {
+    pub fn set_debug_logging(
+        &mut self,
+        logging_on: bool,
+        categories: &[&str],
+    ) -> Result<(), String> {
         let mut enabled = self.enabled;
         if categories.is_empty() {
             enabled = [logging_on; CATEGORIES.len()];

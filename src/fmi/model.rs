@@ -79,7 +79,8 @@ pub trait Model: Sized + Send + Clone + 'static {
     /// parameter set with the reason.
     fn initialize(values: &Values, start_time: f64) -> Result<Self, String>;
 
-    /// Writes every output at `time` from the state and the current inputs.
+    /// Writes every output at `time` from the state and the current inputs; on failure
+    /// it writes nothing.
     fn evaluate(&self, values: &mut Values, time: f64) -> Result<(), String>;
 
     /// Advances the state from `time` to `time + h` with the inputs held.

@@ -5,9 +5,12 @@ use std::fmt::Write;
 
 use super::variables::{Causality, Initial, Kind, ModelInfo, Variability};
 
-/// SI decomposition of each unit the FMUs use: (kg, m, s, rad) exponents and, for
-/// angles, the display unit in degrees.
-const UNITS: &[(&str, [i32; 4], Option<(&str, f64)>)] = &[
+/// A unit: its name, its (kg, m, s, rad) exponents and, for angles, a display unit
+/// with its factor.
+type UnitDefinition = (&'static str, [i32; 4], Option<(&'static str, f64)>);
+
+/// SI decomposition of each unit the FMUs use.
+const UNITS: &[UnitDefinition] = &[
     ("1/s", [0, 0, -1, 0], None),
     ("J", [1, 2, -2, 0], None),
     ("N", [1, 1, -2, 0], None),
@@ -25,8 +28,16 @@ const UNITS: &[(&str, [i32; 4], Option<(&str, f64)>)] = &[
     ("m/s2", [0, 1, -2, 0], None),
     ("m3", [0, 3, 0, 0], None),
     ("rad", [0, 0, 0, 1], Some(("deg", 57.295_779_513_082_32))),
-    ("rad/s", [0, 0, -1, 1], Some(("deg/s", 57.295_779_513_082_32))),
-    ("rad/s2", [0, 0, -2, 1], Some(("deg/s2", 57.295_779_513_082_32))),
+    (
+        "rad/s",
+        [0, 0, -1, 1],
+        Some(("deg/s", 57.295_779_513_082_32)),
+    ),
+    (
+        "rad/s2",
+        [0, 0, -2, 1],
+        Some(("deg/s2", 57.295_779_513_082_32)),
+    ),
     ("s", [0, 0, 1, 0], None),
 ];
 
@@ -127,7 +138,10 @@ fn render(info: &ModelInfo, guid: &str) -> String {
     let mut enums = Vec::new();
     for v in &info.variables {
         if let Kind::Enumeration(e) = v.kind {
-            if !enums.iter().any(|f: &&super::variables::EnumerationType| f.name == e.name) {
+            if !enums
+                .iter()
+                .any(|f: &&super::variables::EnumerationType| f.name == e.name)
+            {
                 enums.push(e);
             }
         }

@@ -29,7 +29,9 @@ pub enum Initial {
 /// The base type of a variable and its type-specific attributes.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Kind {
-    Real { unit: Option<&'static str> },
+    Real {
+        unit: Option<&'static str>,
+    },
     Integer,
     Boolean,
     /// An enumeration declared under `TypeDefinitions`.

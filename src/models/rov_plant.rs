@@ -12,8 +12,16 @@ use crate::physics::{Jacobian, PlantState, StateParts, Vehicle, VehicleModel};
 pub static INTEGRATOR_METHOD: EnumerationType = EnumerationType {
     name: "IntegratorMethod",
     items: &[
-        ("rk4", 1, "classical Runge-Kutta 4, fixed sub-steps of at most max_step"),
-        ("dopri45", 2, "Dormand-Prince 5(4), adaptive sub-steps with error control at tolerance"),
+        (
+            "rk4",
+            1,
+            "classical Runge-Kutta 4, fixed sub-steps of at most max_step",
+        ),
+        (
+            "dopri45",
+            2,
+            "Dormand-Prince 5(4), adaptive sub-steps with error control at tolerance",
+        ),
     ],
 };
 
@@ -111,8 +119,12 @@ impl Model for RovPlant {
     fn initialize(values: &Values, _start_time: f64) -> Result<Self, String> {
         let p = ports();
         let vehicle = VehicleModel::new(&p.vehicle.read(values)).map_err(|e| e.0)?;
-        let method = Method::from_code(values.integer(p.integrator))
-            .ok_or_else(|| format!("integrator must be 1 (rk4) or 2 (dopri45), got {}", values.integer(p.integrator)))?;
+        let method = Method::from_code(values.integer(p.integrator)).ok_or_else(|| {
+            format!(
+                "integrator must be 1 (rk4) or 2 (dopri45), got {}",
+                values.integer(p.integrator)
+            )
+        })?;
         let settings = integrator::Settings {
             method,
             max_step: values.real(p.max_step),

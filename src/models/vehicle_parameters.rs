@@ -34,8 +34,15 @@ fn dof_name(i: usize) -> &'static str {
 impl VehicleParameters {
     /// Declares the parameters with `defaults` as start values.
     pub fn declare(t: &mut TableBuilder, defaults: &Vehicle, whose: &str) -> Self {
-        let mass = t.real_parameter_min("m", Some("kg"), defaults.mass, 0.0, &format!("{whose} mass m"));
-        let rho = t.real_parameter_min("rho", Some("kg/m3"), defaults.rho, 0.0, "water density rho");
+        let mass = t.real_parameter_min(
+            "m",
+            Some("kg"),
+            defaults.mass,
+            0.0,
+            &format!("{whose} mass m"),
+        );
+        let rho =
+            t.real_parameter_min("rho", Some("kg/m3"), defaults.rho, 0.0, "water density rho");
         let volume = t.real_parameter_min(
             "volume",
             Some("m3"),
@@ -43,24 +50,52 @@ impl VehicleParameters {
             0.0,
             &format!("{whose} displaced volume (buoyancy B = rho g volume)"),
         );
-        let gravity = t.real_parameter_min("g", Some("m/s2"), defaults.gravity, 0.0, "gravitational acceleration g");
+        let gravity = t.real_parameter_min(
+            "g",
+            Some("m/s2"),
+            defaults.gravity,
+            0.0,
+            "gravitational acceleration g",
+        );
         let point = |t: &mut TableBuilder, name: &str, value: &Vector3<f64>, what: &str| {
-            let first = t.real_parameter(&format!("{name}[1]"), Some("m"), value[0], &format!("{what}, x (forward)"));
+            let first = t.real_parameter(
+                &format!("{name}[1]"),
+                Some("m"),
+                value[0],
+                &format!("{what}, x (forward)"),
+            );
             for i in 1..3 {
-                t.real_parameter(&format!("{name}[{}]", i + 1), Some("m"), value[i], &format!("{what}, {}", ["", "y (starboard)", "z (down)"][i]));
+                t.real_parameter(
+                    &format!("{name}[{}]", i + 1),
+                    Some("m"),
+                    value[i],
+                    &format!("{what}, {}", ["", "y (starboard)", "z (down)"][i]),
+                );
             }
             first
         };
-        let r_g = point(t, "r_g", &defaults.r_g, &format!("{whose} centre of gravity in the body frame"));
-        let r_b = point(t, "r_b", &defaults.r_b, &format!("{whose} centre of buoyancy in the body frame"));
+        let r_g = point(
+            t,
+            "r_g",
+            &defaults.r_g,
+            &format!("{whose} centre of gravity in the body frame"),
+        );
+        let r_b = point(
+            t,
+            "r_b",
+            &defaults.r_b,
+            &format!("{whose} centre of buoyancy in the body frame"),
+        );
         let inertia = t.variables_len();
-        for i in 0..3 {
-            for j in 0..3 {
+        for (i, row) in AXES.iter().enumerate() {
+            for (j, column) in AXES.iter().enumerate() {
                 t.real_parameter(
                     &format!("I_g[{},{}]", i + 1, j + 1),
                     Some("kg.m2"),
                     defaults.inertia[(i, j)],
-                    &format!("{whose} inertia about the centre of gravity, {}{} (symmetrised)", AXES[i], AXES[j]),
+                    &format!(
+                        "{whose} inertia about the centre of gravity, {row}{column} (symmetrised)"
+                    ),
                 );
             }
         }
@@ -76,25 +111,54 @@ impl VehicleParameters {
                     &format!("M_A[{},{}]", i + 1, j + 1),
                     Some(unit),
                     defaults.added_mass[(i, j)],
-                    &format!("{whose} added mass, {} force from {} acceleration (symmetrised)", dof_name(i), dof_name(j)),
+                    &format!(
+                        "{whose} added mass, {} force from {} acceleration (symmetrised)",
+                        dof_name(i),
+                        dof_name(j)
+                    ),
                 );
             }
         }
         let linear_damping = t.real_parameter6(
             "D_L",
             &DOF,
-            [Some("N.s/m"), Some("N.s/m"), Some("N.s/m"), Some("N.m.s/rad"), Some("N.m.s/rad"), Some("N.m.s/rad")],
+            [
+                Some("N.s/m"),
+                Some("N.s/m"),
+                Some("N.s/m"),
+                Some("N.m.s/rad"),
+                Some("N.m.s/rad"),
+                Some("N.m.s/rad"),
+            ],
             defaults.linear_damping.into(),
             &format!("{whose} linear damping"),
         );
         let quadratic_damping = t.real_parameter6(
             "D_Q",
             &DOF,
-            [Some("N.s2/m2"), Some("N.s2/m2"), Some("N.s2/m2"), Some("N.m.s2/rad2"), Some("N.m.s2/rad2"), Some("N.m.s2/rad2")],
+            [
+                Some("N.s2/m2"),
+                Some("N.s2/m2"),
+                Some("N.s2/m2"),
+                Some("N.m.s2/rad2"),
+                Some("N.m.s2/rad2"),
+                Some("N.m.s2/rad2"),
+            ],
             defaults.quadratic_damping.into(),
             &format!("{whose} quadratic damping"),
         );
-        Self { mass, rho, volume, gravity, r_g, r_b, inertia, added_mass, linear_damping, quadratic_damping }
+        Self {
+            mass,
+            rho,
+            volume,
+            gravity,
+            r_g,
+            r_b,
+            inertia,
+            added_mass,
+            linear_damping,
+            quadratic_damping,
+        }
     }
 
     /// The vehicle the current parameter values describe.

@@ -49,7 +49,10 @@ impl Settings {
             return Err(format!("max_step must be > 0 s, got {}", self.max_step));
         }
         if !(self.tolerance > 0.0 && self.tolerance < 1.0) {
-            return Err(format!("tolerance must be in (0, 1), got {}", self.tolerance));
+            return Err(format!(
+                "tolerance must be in (0, 1), got {}",
+                self.tolerance
+            ));
         }
         Ok(())
     }
@@ -254,7 +257,11 @@ mod tests {
                 x = integrator.advance(oscillator, &x, 0.1).unwrap();
             }
             let exact = Vector2::new(10f64.cos(), -10f64.sin());
-            assert!((x - exact).norm() < bound, "{method:?}: {}", (x - exact).norm());
+            assert!(
+                (x - exact).norm() < bound,
+                "{method:?}: {}",
+                (x - exact).norm()
+            );
         }
     }
 
@@ -276,7 +283,13 @@ mod tests {
     fn failure_in_rhs_is_reported() {
         let mut integrator = Integrator::new(Settings::default());
         let r = integrator.advance(
-            |x: &Vector2<f64>| if x[0] > 1.05 { Err("too far") } else { Ok(Vector2::new(1.0, 0.0)) },
+            |x: &Vector2<f64>| {
+                if x[0] > 1.05 {
+                    Err("too far")
+                } else {
+                    Ok(Vector2::new(1.0, 0.0))
+                }
+            },
             &Vector2::new(1.0, 0.0),
             1.0,
         );

@@ -130,7 +130,10 @@ impl VehicleModel {
             return bad(format!("water density must be > 0, got {}", vehicle.rho));
         }
         if !(vehicle.volume >= 0.0) {
-            return bad(format!("displaced volume must be >= 0, got {}", vehicle.volume));
+            return bad(format!(
+                "displaced volume must be >= 0, got {}",
+                vehicle.volume
+            ));
         }
         if !(vehicle.gravity > 0.0) {
             return bad(format!("gravity must be > 0, got {}", vehicle.gravity));
@@ -147,7 +150,11 @@ impl VehicleModel {
             ("quadratic damping D_Q", &vehicle.quadratic_damping),
         ] {
             if let Some(i) = d.iter().position(|x| !(*x >= 0.0 && x.is_finite())) {
-                return bad(format!("{name}[{}] must be finite and >= 0, got {}", i + 1, d[i]));
+                return bad(format!(
+                    "{name}[{}] must be finite and >= 0, got {}",
+                    i + 1,
+                    d[i]
+                ));
             }
         }
         let inertia = (vehicle.inertia + vehicle.inertia.transpose()) * 0.5;
@@ -180,7 +187,14 @@ impl VehicleModel {
 
     /// E6: g(η).
     pub fn restoring_force(&self, eta: &Vector6<f64>) -> Vector6<f64> {
-        gvect(self.weight, self.buoyancy, eta[4], eta[3], &self.r_g, &self.r_b)
+        gvect(
+            self.weight,
+            self.buoyancy,
+            eta[4],
+            eta[3],
+            &self.r_g,
+            &self.r_b,
+        )
     }
 
     /// E2 solved for the body acceleration: ν̇ = M⁻¹ (τ − C(ν)ν − D(ν)ν − g(η)),

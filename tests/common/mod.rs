@@ -11,21 +11,34 @@ pub struct Sim {
 
 impl Sim {
     pub fn new<M: Model>() -> Self {
-        Self { instance: Box::new(Instance::<M>::new(Logger::silent())) }
+        Self {
+            instance: Box::new(Instance::<M>::new(Logger::silent())),
+        }
     }
 
     pub fn vr(&self, name: &str) -> u32 {
-        self.instance.info().by_name(name).unwrap_or_else(|| panic!("no variable {name}"))
+        self.instance
+            .info()
+            .by_name(name)
+            .unwrap_or_else(|| panic!("no variable {name}"))
     }
 
     pub fn set(&mut self, name: &str, value: f64) {
         let vr = self.vr(name);
-        assert_eq!(self.instance.set_real(&[vr], &[value]), Ok(Status::Ok), "set {name}");
+        assert_eq!(
+            self.instance.set_real(&[vr], &[value]),
+            Ok(Status::Ok),
+            "set {name}"
+        );
     }
 
     pub fn set_int(&mut self, name: &str, value: i32) {
         let vr = self.vr(name);
-        assert_eq!(self.instance.set_integer(&[vr], &[value]), Ok(Status::Ok), "set {name}");
+        assert_eq!(
+            self.instance.set_integer(&[vr], &[value]),
+            Ok(Status::Ok),
+            "set {name}"
+        );
     }
 
     pub fn set6(&mut self, name: &str, values: &[f64]) {
@@ -37,7 +50,11 @@ impl Sim {
     pub fn get(&mut self, name: &str) -> f64 {
         let vr = self.vr(name);
         let mut out = [0.0];
-        assert_eq!(self.instance.get_real(&[vr], &mut out), Ok(Status::Ok), "get {name}");
+        assert_eq!(
+            self.instance.get_real(&[vr], &mut out),
+            Ok(Status::Ok),
+            "get {name}"
+        );
         out[0]
     }
 
@@ -46,13 +63,20 @@ impl Sim {
     }
 
     pub fn initialize(&mut self, start: f64) {
-        assert_eq!(self.instance.setup_experiment(None, start, None), Ok(Status::Ok));
+        assert_eq!(
+            self.instance.setup_experiment(None, start, None),
+            Ok(Status::Ok)
+        );
         assert_eq!(self.instance.enter_initialization_mode(), Ok(Status::Ok));
         assert_eq!(self.instance.exit_initialization_mode(), Ok(Status::Ok));
     }
 
     pub fn step(&mut self, t: f64, h: f64) {
-        assert_eq!(self.instance.do_step(t, h), Ok(Status::Ok), "step at t = {t}");
+        assert_eq!(
+            self.instance.do_step(t, h),
+            Ok(Status::Ok),
+            "step at t = {t}"
+        );
     }
 }
 
@@ -64,7 +88,15 @@ pub fn fmu_dir() -> std::path::PathBuf {
             let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
             let out = root.join("target").join("fmu");
             let status = std::process::Command::new(env!("CARGO"))
-                .args(["run", "--quiet", "--release", "-p", "fmu-build", "--", "--out"])
+                .args([
+                    "run",
+                    "--quiet",
+                    "--release",
+                    "-p",
+                    "fmu-build",
+                    "--",
+                    "--out",
+                ])
                 .arg(&out)
                 .current_dir(&root)
                 .status()
