@@ -1,0 +1,164 @@
+//! E8: the model-compensated sliding mode controller (MCSMC) of the paper's §3.2, in the
+//! frame-consistent Slotine–Li form, with the paper's literal form as an option.
+
+use nalgebra::{Matrix6, Vector6};
+
+use super::{saturate_thrust, Command, Measurement, Reference, TrackingError};
+use crate::physics::{Jacobian, PitchSingularity, VehicleModel};
+
+/// Which reference velocity the law uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Formulation {
+    /// ν_r = J⁻¹(η)(η̇_d − ση̃): consistent in any attitude (SPEC E8).
+    FrameConsistent = 1,
+    /// The paper's eq. 14: ν_r = ν_d − ση̃ with ν_d = J⁻¹(η_d)η̇_d, which adds NED position
+    /// errors to body velocities and is only right while J = I.
+    PaperLiteral = 2,
+}
+
+impl Formulation {
+    pub fn from_code(code: i32) -> Option<Self> {
+        match code {
+            1 => Some(Self::FrameConsistent),
+            2 => Some(Self::PaperLiteral),
+            _ => None,
+        }
+    }
+}
+
+/// MCSMC gains (paper §4: σ = 10, K_D = diag(1000, 1000, 1000, 500, 1000, 500)).
+#[derive(Debug, Clone, PartialEq)]
+pub struct McsmcGains {
+    pub sigma: Vector6<f64>,
+    pub k_d: Vector6<f64>,
+    pub formulation: Formulation,
+    pub tau_max: Vector6<f64>,
+}
+
+impl Default for McsmcGains {
+    fn default() -> Self {
+        Self {
+            sigma: Vector6::repeat(10.0),
+            k_d: Vector6::new(1000.0, 1000.0, 1000.0, 500.0, 1000.0, 500.0),
+            formulation: Formulation::FrameConsistent,
+            tau_max: Vector6::zeros(),
+        }
+    }
+}
+
+/// Reference velocity ν_r and acceleration ν̇_r of E8.
+fn reference_velocity(
+    gains: &McsmcGains,
+    e: &TrackingError,
+    x: &Measurement,
+    r: &Reference,
+) -> Result<(Vector6<f64>, Vector6<f64>), PitchSingularity> {
+    match gains.formulation {
+        Formulation::FrameConsistent => {
+            // ν_r = J⁻¹(η)(η̇_d − ση̃); ν̇_r = J⁻¹(η)[η̈_d − ση̃̇ − J̇ν_r].
+            let nu_r =
+                e.j.apply_inverse(&(r.eta_d_dot - gains.sigma.component_mul(&e.eta)));
+            let nu_r_dot = e.j.apply_inverse(
+                &(r.eta_d_ddot
+                    - gains.sigma.component_mul(&e.eta_dot)
+                    - e.j.derivative_apply(&x.nu, &nu_r)),
+            );
+            Ok((nu_r, nu_r_dot))
+        }
+        Formulation::PaperLiteral => {
+            // ν_d = J⁻¹(η_d)η̇_d, ν̇_d its exact derivative; ν_r = ν_d − ση̃, ν̇_r = ν̇_d − ση̃̇.
+            let j_d = Jacobian::new(&r.eta_d)?;
+            let nu_d = j_d.apply_inverse(&r.eta_d_dot);
+            let nu_d_dot = j_d.apply_inverse(&(r.eta_d_ddot - j_d.derivative_apply(&nu_d, &nu_d)));
+            Ok((
+                nu_d - gains.sigma.component_mul(&e.eta),
+                nu_d_dot - gains.sigma.component_mul(&e.eta_dot),
+            ))
+        }
+    }
+}
+
+/// E8: s = ν − ν_r; τ = M ν̇_r + C(ν)ν_r + D(ν)ν_r + g(η) − K_D s; V = ½ sᵀMs.
+pub fn mcsmc(
+    model: &VehicleModel,
+    gains: &McsmcGains,
+    x: &Measurement,
+    r: &Reference,
+) -> Result<Command, PitchSingularity> {
+    let e = TrackingError::new(x, r)?;
+    let (nu_r, nu_r_dot) = reference_velocity(gains, &e, x, r)?;
+    let s = x.nu - nu_r;
+    let tau = model.mass_matrix * nu_r_dot
+        + model.coriolis_force(&x.nu, &nu_r)
+        + model.damping_force(&x.nu, &nu_r)
+        + model.restoring_force(&x.eta)
+        - Matrix6::from_diagonal(&gains.k_d) * s;
+    Ok(Command {
+        tau: saturate_thrust(&tau, &gains.tau_max),
+        sliding: s,
+        lyapunov: 0.5 * s.dot(&(model.mass_matrix * s)),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::{integrator, PlantState, StateParts, Vehicle};
+
+    /// Along nominal closed-loop trajectories with τ_d = 0, V̇ = −sᵀ(D + K_D)s ≤ 0.
+    #[test]
+    fn lyapunov_function_decreases_on_nominal_plant() {
+        for vehicle in [Vehicle::bluerov2_heavy(), Vehicle::rexrov()] {
+            let model = VehicleModel::new(&vehicle).unwrap();
+            let gains = McsmcGains::default();
+            let reference = |t: f64| Reference {
+                eta_d: Vector6::new(0.2 * t, (0.3 * t).sin(), -0.5 * t, 0.0, 0.0, 0.1 * t),
+                eta_d_dot: Vector6::new(0.2, 0.3 * (0.3 * t).cos(), -0.5, 0.0, 0.0, 0.1),
+                eta_d_ddot: Vector6::new(0.0, -0.09 * (0.3 * t).sin(), 0.0, 0.0, 0.0, 0.0),
+            };
+            // Time as a 13th state so that the reference moves inside the integrator.
+            let mut x = nalgebra::SVector::<f64, 13>::zeros();
+            x.fixed_rows_mut::<6>(0)
+                .copy_from(&Vector6::new(-2.0, 8.0, -2.0, 0.2, -0.1, 0.5));
+            let f = |x: &nalgebra::SVector<f64, 13>| {
+                let state: PlantState = x.fixed_rows::<12>(0).into_owned();
+                let m = Measurement {
+                    eta: state.eta(),
+                    nu: state.nu(),
+                };
+                let c = mcsmc(&model, &gains, &m, &reference(x[12]))?;
+                let d = model.state_derivative(&state, &c.tau)?;
+                let mut dx = nalgebra::SVector::<f64, 13>::zeros();
+                dx.fixed_rows_mut::<12>(0).copy_from(&d);
+                dx[12] = 1.0;
+                Ok::<_, PitchSingularity>(dx)
+            };
+            let v = |x: &nalgebra::SVector<f64, 13>| {
+                let state: PlantState = x.fixed_rows::<12>(0).into_owned();
+                let m = Measurement {
+                    eta: state.eta(),
+                    nu: state.nu(),
+                };
+                mcsmc(&model, &gains, &m, &reference(x[12]))
+                    .unwrap()
+                    .lyapunov
+            };
+            let mut integrator = integrator::Integrator::new(integrator::Settings {
+                max_step: 1e-5,
+                ..Default::default()
+            });
+            let v0 = v(&x);
+            let mut previous = v0;
+            for _ in 0..200 {
+                x = integrator.advance(f, &x, 1e-4).unwrap();
+                let now = v(&x);
+                assert!(
+                    now <= previous * (1.0 + 1e-9) + 1e-12,
+                    "V rose: {previous} -> {now}"
+                );
+                previous = now;
+            }
+            assert!(previous < 0.999 * v0, "V must fall: {v0} -> {previous}");
+        }
+    }
+}

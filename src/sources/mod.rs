@@ -1,0 +1,5 @@
+//! The experiment's sources (SPEC §4): the reference trajectory and the disturbance,
+//! as analytic functions of time. Nothing here knows about FMI.
+
+pub mod disturbance;
+pub mod trajectory;
