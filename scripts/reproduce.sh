@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
-# The main job: build the FMUs, then reproduce the paper's experiment into results/.
+# The main job: build the five FMUs into fmus/, then reproduce the paper's experiment
+# (CSV, figures, metrics table) into results/.
 source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
-cargo run --release -p fmu-build -- --out "$ROOT/fmus"
+cargo run --quiet --release -p fmu-build -- --out "$ROOT/fmus"
+python python/report.py --fmus "$ROOT/fmus" --out "$ROOT/results"

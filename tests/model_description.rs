@@ -25,6 +25,27 @@ fn checked_in_descriptions_match_the_tables() {
 }
 
 #[test]
+fn checked_in_parameter_sets_match_the_tables() {
+    let status = std::process::Command::new(env!("CARGO"))
+        .args([
+            "run",
+            "--quiet",
+            "--release",
+            "-p",
+            "fmu-build",
+            "--",
+            "--check",
+        ])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .status()
+        .unwrap();
+    assert!(
+        status.success(),
+        "modelDescription/ or parameters/ is stale"
+    );
+}
+
+#[test]
 fn guids_are_distinct_and_follow_the_table() {
     let guids: Vec<String> = catalogue()
         .iter()

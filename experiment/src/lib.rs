@@ -1,0 +1,317 @@
+//! A co-simulation master for the paper's experiment (SPEC §6), loading the packaged
+//! FMUs through the `fmi` crate: Trajectory and Disturbance feed a controller (Mcsmc or
+//! Lsm) and RovPlant, coupled Gauss–Seidel at a fixed communication step h, with the
+//! communication points computed as t = t₀ + k·h.
+
+pub mod metrics;
+
+use std::collections::HashMap;
+use std::path::Path;
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::traits::FmiImport;
+
+pub use metrics::{Metrics, MetricsAccumulator};
+
+/// Which controller closes the loop.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Controller {
+    Mcsmc,
+    Lsm,
+}
+
+impl Controller {
+    pub fn fmu_name(self) -> &'static str {
+        match self {
+            Self::Mcsmc => "Mcsmc",
+            Self::Lsm => "Lsm",
+        }
+    }
+}
+
+/// One run of the experiment.
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    pub controller: Controller,
+    /// Communication step h (s).
+    pub step: f64,
+    pub stop_time: f64,
+    /// Parameters applied to the plant (e.g. a vehicle parameter set, eta0).
+    pub plant_parameters: Vec<(String, f64)>,
+    /// Parameters applied to the controller (gains, its nominal vehicle).
+    pub controller_parameters: Vec<(String, f64)>,
+    /// Lsm only: feed the true disturbance forward as τ̂_d (the paper's assumption).
+    pub lsm_knows_disturbance: bool,
+    /// Record a row every this many steps.
+    pub log_every: usize,
+}
+
+impl Scenario {
+    /// The paper's scenario (SPEC §6): η(0) = [−2, 8, −2, 0, 0, 0], ν(0) = 0; the gains are
+    /// the FMUs' defaults.
+    pub fn paper(controller: Controller, step: f64, stop_time: f64) -> Self {
+        let eta0 = [-2.0, 8.0, -2.0, 0.0, 0.0, 0.0];
+        Self {
+            controller,
+            step,
+            stop_time,
+            plant_parameters: eta0.iter().enumerate().map(|(i, v)| (format!("eta0[{}]", i + 1), *v)).collect(),
+            controller_parameters: Vec::new(),
+            lsm_knows_disturbance: false,
+            log_every: ((0.1 / step).round() as usize).max(1),
+        }
+    }
+
+    /// Applies a vehicle parameter set to the plant and the controller's nominal model.
+    pub fn with_vehicle(mut self, parameters: &[(String, f64)]) -> Self {
+        self.plant_parameters.extend_from_slice(parameters);
+        self.controller_parameters.extend_from_slice(parameters);
+        self
+    }
+}
+
+/// Reads an SSP parameter set (.ssv): (name, value) of every Real parameter.
+pub fn read_parameter_set(path: &Path) -> Result<Vec<(String, f64)>, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let doc = roxmltree::Document::parse(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut out = Vec::new();
+    for p in doc.descendants().filter(|n| n.has_tag_name("Parameter")) {
+        let name = p.attribute("name").ok_or("a Parameter without a name")?;
+        let Some(real) = p.children().find(|n| n.has_tag_name("Real")) else { continue };
+        let value = real
+            .attribute("value")
+            .ok_or(format!("{name}: no value"))?
+            .parse::<f64>()
+            .map_err(|e| format!("{name}: {e}"))?;
+        out.push((name.to_string(), value));
+    }
+    Ok(out)
+}
+
+/// One loaded FMU instance and its variable names.
+pub struct Fmu {
+    // Field order matters: the instance is freed before its import's files are removed.
+    pub instance: InstanceCS,
+    pub import: Fmi2Import,
+    refs: HashMap<String, u32>,
+}
+
+impl Fmu {
+    pub fn load(dir: &Path, name: &str, instance_name: &str) -> Result<Self, String> {
+        let path = dir.join(format!("{name}.fmu"));
+        let import: Fmi2Import = fmi::import::from_path(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let refs = import
+            .model_description()
+            .model_variables
+            .variables
+            .iter()
+            .map(|v| (v.name.clone(), v.value_reference))
+            .collect();
+        let instance = import.instantiate_cs(instance_name, false, false).map_err(|e| format!("{name}: {e}"))?;
+        Ok(Self { instance, import, refs })
+    }
+
+    pub fn vr(&self, name: &str) -> Result<u32, String> {
+        self.refs.get(name).copied().ok_or_else(|| format!("no variable {name}"))
+    }
+
+    /// Value references of `port[1..6]`.
+    pub fn vrs6(&self, port: &str) -> Result<Vec<u32>, String> {
+        (1..=6).map(|i| self.vr(&format!("{port}[{i}]"))).collect()
+    }
+
+    pub fn set(&mut self, parameters: &[(String, f64)]) -> Result<(), String> {
+        for (name, value) in parameters {
+            let vr = self.vr(name)?;
+            self.instance.set_real(&[vr], &[*value]).map_err(|e| format!("set {name}: {e:?}"))?;
+        }
+        Ok(())
+    }
+
+    pub fn initialize(&mut self, parameters: &[(String, f64)], start: f64, stop: f64) -> Result<(), String> {
+        self.instance.setup_experiment(None, start, Some(stop)).map_err(|e| format!("{e:?}"))?;
+        self.instance.enter_initialization_mode().map_err(|e| format!("{e:?}"))?;
+        self.set(parameters)?;
+        self.instance.exit_initialization_mode().map_err(|e| format!("{e:?}"))?;
+        Ok(())
+    }
+}
+
+/// One logged instant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Row {
+    pub time: f64,
+    pub eta: [f64; 6],
+    pub nu: [f64; 6],
+    pub eta_d: [f64; 6],
+    pub tau: [f64; 6],
+    pub tau_d: [f64; 6],
+    pub sliding: [f64; 6],
+    pub lyapunov: f64,
+}
+
+impl Row {
+    pub const HEADER: &'static str = "time,x,y,z,phi,theta,psi,u,v,w,p,q,r,x_d,y_d,z_d,phi_d,theta_d,psi_d,X,Y,Z,K,M,N,X_d,Y_d,Z_d,K_d,M_d,N_d,s1,s2,s3,s4,s5,s6,V";
+
+    pub fn csv(&self) -> String {
+        let mut fields = vec![format!("{:?}", self.time)];
+        for block in [&self.eta, &self.nu, &self.eta_d, &self.tau, &self.tau_d, &self.sliding] {
+            fields.extend(block.iter().map(|v| format!("{v:?}")));
+        }
+        fields.push(format!("{:?}", self.lyapunov));
+        fields.join(",")
+    }
+}
+
+/// What a run produced.
+#[derive(Debug, Clone)]
+pub struct RunResult {
+    pub rows: Vec<Row>,
+    pub metrics: Metrics,
+    /// Set when the loop blew up or the plant refused a step: (time, why).
+    pub diverged: Option<(f64, String)>,
+    pub steps: u64,
+    pub fmu_calls: u64,
+    pub wall_seconds: f64,
+}
+
+/// The five FMUs of the experiment, wired as SPEC §6.
+pub struct System {
+    plant: Fmu,
+    controller: Fmu,
+    trajectory: Fmu,
+    disturbance: Fmu,
+    refs: Refs,
+}
+
+struct Refs {
+    plant_state: Vec<u32>,
+    plant_inputs: Vec<u32>,
+    reference: Vec<u32>,
+    tau_d: Vec<u32>,
+    controller_inputs: Vec<u32>,
+    controller_tau: Vec<u32>,
+    controller_monitor: Vec<u32>,
+}
+
+impl System {
+    pub fn load(fmu_dir: &Path, scenario: &Scenario) -> Result<Self, String> {
+        let plant = Fmu::load(fmu_dir, "RovPlant", "plant")?;
+        let controller = Fmu::load(fmu_dir, scenario.controller.fmu_name(), "controller")?;
+        let trajectory = Fmu::load(fmu_dir, "Trajectory", "trajectory")?;
+        let disturbance = Fmu::load(fmu_dir, "Disturbance", "disturbance")?;
+        let cat = |fmu: &Fmu, ports: &[&str]| -> Result<Vec<u32>, String> {
+            let mut out = Vec::new();
+            for p in ports {
+                out.extend(fmu.vrs6(p)?);
+            }
+            Ok(out)
+        };
+        let mut inputs = vec!["eta", "nu", "eta_d", "eta_d_dot", "eta_d_ddot"];
+        if scenario.controller == Controller::Lsm {
+            inputs.push("tau_d_hat");
+        }
+        let sliding = if scenario.controller == Controller::Lsm { "S" } else { "s" };
+        let mut monitor = controller.vrs6(sliding)?;
+        monitor.push(controller.vr("V")?);
+        let refs = Refs {
+            plant_state: cat(&plant, &["eta", "nu"])?,
+            plant_inputs: cat(&plant, &["tau", "tau_d"])?,
+            reference: cat(&trajectory, &["eta_d", "eta_d_dot", "eta_d_ddot"])?,
+            tau_d: disturbance.vrs6("tau_d")?,
+            controller_inputs: cat(&controller, &inputs)?,
+            controller_tau: controller.vrs6("tau")?,
+            controller_monitor: monitor,
+        };
+        Ok(Self { plant, controller, trajectory, disturbance, refs })
+    }
+
+    /// Runs the scenario from t = 0 (Gauss–Seidel: sources and plant outputs at t_k, then
+    /// the controller at t_k, then every FMU steps t_k → t_k + h).
+    pub fn run(&mut self, scenario: &Scenario) -> Result<RunResult, String> {
+        let started = std::time::Instant::now();
+        let (h, stop) = (scenario.step, scenario.stop_time);
+        let steps = (stop / h).round() as u64;
+        self.plant.initialize(&scenario.plant_parameters, 0.0, stop)?;
+        self.controller.initialize(&scenario.controller_parameters, 0.0, stop)?;
+        self.trajectory.initialize(&[], 0.0, stop)?;
+        self.disturbance.initialize(&[], 0.0, stop)?;
+
+        let mut state = [0.0; 12];
+        let mut reference = [0.0; 18];
+        let mut tau_d = [0.0; 6];
+        let mut controller_inputs = vec![0.0; self.refs.controller_inputs.len()];
+        let mut tau = [0.0; 6];
+        let mut plant_inputs = [0.0; 12];
+        let mut monitor = [0.0; 7];
+        let mut rows = Vec::new();
+        let mut metrics = MetricsAccumulator::new(h);
+        let mut calls = 0u64;
+        let mut diverged = None;
+        let fail = |what: &str, e: fmi::fmi2::Fmi2Error| format!("{what}: {e:?}");
+        let mut k = 0u64;
+        while k <= steps {
+            let t = k as f64 * h;
+            self.trajectory.instance.get_real(&self.refs.reference, &mut reference).map_err(|e| fail("trajectory", e))?;
+            self.disturbance.instance.get_real(&self.refs.tau_d, &mut tau_d).map_err(|e| fail("disturbance", e))?;
+            self.plant.instance.get_real(&self.refs.plant_state, &mut state).map_err(|e| fail("plant", e))?;
+            controller_inputs[..12].copy_from_slice(&state);
+            controller_inputs[12..30].copy_from_slice(&reference);
+            if scenario.controller == Controller::Lsm {
+                let hat = if scenario.lsm_knows_disturbance { tau_d } else { [0.0; 6] };
+                controller_inputs[30..36].copy_from_slice(&hat);
+            }
+            calls += 3;
+            if state.iter().any(|x| !x.is_finite() || x.abs() > 1e6) {
+                diverged = Some((t, "the state exceeded 1e6 in magnitude".to_string()));
+                break;
+            }
+            self.controller.instance.set_real(&self.refs.controller_inputs, &controller_inputs).map_err(|e| fail("controller inputs", e))?;
+            self.controller.instance.get_real(&self.refs.controller_tau, &mut tau).map_err(|e| fail("controller", e))?;
+            plant_inputs[..6].copy_from_slice(&tau);
+            plant_inputs[6..].copy_from_slice(&tau_d);
+            self.plant.instance.set_real(&self.refs.plant_inputs, &plant_inputs).map_err(|e| fail("plant inputs", e))?;
+            calls += 3;
+            metrics.add(t, &state, &reference, &tau);
+            if k as usize % scenario.log_every == 0 {
+                self.controller.instance.get_real(&self.refs.controller_monitor, &mut monitor).map_err(|e| fail("controller", e))?;
+                calls += 1;
+                let six = |a: &[f64]| -> [f64; 6] { a[..6].try_into().expect("six values") };
+                rows.push(Row {
+                    time: t,
+                    eta: six(&state[..6]),
+                    nu: six(&state[6..]),
+                    eta_d: six(&reference[..6]),
+                    tau,
+                    tau_d,
+                    sliding: six(&monitor[..6]),
+                    lyapunov: monitor[6],
+                });
+            }
+            if k == steps {
+                break;
+            }
+            match self.plant.instance.do_step(t, h, true) {
+                Ok(_) => {}
+                Err(e) => {
+                    diverged = Some((t, format!("the plant refused the step: {e:?}")));
+                    break;
+                }
+            }
+            for (name, fmu) in [("controller", &self.controller), ("trajectory", &self.trajectory), ("disturbance", &self.disturbance)] {
+                fmu.instance.do_step(t, h, true).map_err(|e| fail(name, e))?;
+            }
+            calls += 4;
+            k += 1;
+        }
+        Ok(RunResult {
+            rows,
+            metrics: metrics.finish(),
+            diverged,
+            steps: k,
+            fmu_calls: calls,
+            wall_seconds: started.elapsed().as_secs_f64(),
+        })
+    }
+}

@@ -1,0 +1,83 @@
+"""The paper's experiment through fmpy: the same Gauss-Seidel coupling as the Rust master
+(sources and plant outputs at t_k, then the controller at t_k, then every FMU steps
+t_k -> t_k + h, with t_k = k h), on FMU2Slave instances of the packaged FMUs."""
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+ETA0 = [-2.0, 8.0, -2.0, 0.0, 0.0, 0.0]
+COLUMNS = ("time,x,y,z,phi,theta,psi,u,v,w,p,q,r,x_d,y_d,z_d,phi_d,theta_d,psi_d,"
+           "X,Y,Z,K,M,N,X_d,Y_d,Z_d,K_d,M_d,N_d").split(",")
+
+
+class Slave:
+    """One FMU instance with its value references by name."""
+
+    def __init__(self, fmu_dir, model, name):
+        path = str(fmu_dir / f"{model}.fmu")
+        md = read_model_description(path)
+        self.vr = {v.name: v.valueReference for v in md.modelVariables}
+        self.unzipped = extract(path)
+        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=self.unzipped,
+                             modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+        self.fmu.instantiate()
+
+    def refs(self, *ports):
+        return [self.vr[f"{p}[{i}]"] for p in ports for i in range(1, 7)]
+
+    def initialize(self, parameters, stop):
+        self.fmu.setupExperiment(startTime=0.0, stopTime=stop)
+        self.fmu.enterInitializationMode()
+        for name, value in parameters.items():
+            self.fmu.setReal([self.vr[name]], [value])
+        self.fmu.exitInitializationMode()
+
+    def close(self):
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+
+
+def run(fmu_dir, controller="mcsmc", step=0.00025, stop=20.0, vehicle=None, log_every=None):
+    """Runs one scenario; returns a structured array with the columns of the Rust master's
+    CSV (up to the thrust and disturbance), one row every `log_every` steps."""
+    vehicle = vehicle or {}
+    log_every = log_every or max(1, round(0.1 / step))
+    model = {"mcsmc": "Mcsmc", "lsm": "Lsm"}[controller]
+    plant = Slave(fmu_dir, "RovPlant", "plant")
+    ctrl = Slave(fmu_dir, model, "controller")
+    traj = Slave(fmu_dir, "Trajectory", "trajectory")
+    dist = Slave(fmu_dir, "Disturbance", "disturbance")
+    plant.initialize({**{f"eta0[{i + 1}]": v for i, v in enumerate(ETA0)}, **vehicle}, stop)
+    ctrl.initialize(dict(vehicle), stop)
+    traj.initialize({}, stop)
+    dist.initialize({}, stop)
+
+    state_vr = plant.refs("eta", "nu")
+    plant_in_vr = plant.refs("tau", "tau_d")
+    ref_vr = traj.refs("eta_d", "eta_d_dot", "eta_d_ddot")
+    dist_vr = dist.refs("tau_d")
+    inputs = ["eta", "nu", "eta_d", "eta_d_dot", "eta_d_ddot"] + (["tau_d_hat"] if controller == "lsm" else [])
+    ctrl_in_vr = ctrl.refs(*inputs)
+    tau_vr = ctrl.refs("tau")
+    zeros = [0.0] * 6
+
+    steps = round(stop / step)
+    rows = []
+    for k in range(steps + 1):
+        t = k * step
+        reference = traj.fmu.getReal(ref_vr)
+        tau_d = dist.fmu.getReal(dist_vr)
+        state = plant.fmu.getReal(state_vr)
+        ctrl.fmu.setReal(ctrl_in_vr, state + reference + (zeros if controller == "lsm" else []))
+        tau = ctrl.fmu.getReal(tau_vr)
+        plant.fmu.setReal(plant_in_vr, tau + tau_d)
+        if k % log_every == 0:
+            rows.append([t] + state + reference[:6] + tau + tau_d)
+        if k == steps:
+            break
+        for s in (plant, ctrl, traj, dist):
+            s.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
+    for s in (plant, ctrl, traj, dist):
+        s.close()
+    return np.rec.fromrecords(rows, names=COLUMNS)
