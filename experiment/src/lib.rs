@@ -56,7 +56,11 @@ impl Scenario {
             controller,
             step,
             stop_time,
-            plant_parameters: eta0.iter().enumerate().map(|(i, v)| (format!("eta0[{}]", i + 1), *v)).collect(),
+            plant_parameters: eta0
+                .iter()
+                .enumerate()
+                .map(|(i, v)| (format!("eta0[{}]", i + 1), *v))
+                .collect(),
             controller_parameters: Vec::new(),
             lsm_knows_disturbance: false,
             log_every: ((0.1 / step).round() as usize).max(1),
@@ -78,7 +82,9 @@ pub fn read_parameter_set(path: &Path) -> Result<Vec<(String, f64)>, String> {
     let mut out = Vec::new();
     for p in doc.descendants().filter(|n| n.has_tag_name("Parameter")) {
         let name = p.attribute("name").ok_or("a Parameter without a name")?;
-        let Some(real) = p.children().find(|n| n.has_tag_name("Real")) else { continue };
+        let Some(real) = p.children().find(|n| n.has_tag_name("Real")) else {
+            continue;
+        };
         let value = real
             .attribute("value")
             .ok_or(format!("{name}: no value"))?
@@ -100,7 +106,8 @@ pub struct Fmu {
 impl Fmu {
     pub fn load(dir: &Path, name: &str, instance_name: &str) -> Result<Self, String> {
         let path = dir.join(format!("{name}.fmu"));
-        let import: Fmi2Import = fmi::import::from_path(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let import: Fmi2Import =
+            fmi::import::from_path(&path).map_err(|e| format!("{}: {e}", path.display()))?;
         let refs = import
             .model_description()
             .model_variables
@@ -108,12 +115,21 @@ impl Fmu {
             .iter()
             .map(|v| (v.name.clone(), v.value_reference))
             .collect();
-        let instance = import.instantiate_cs(instance_name, false, false).map_err(|e| format!("{name}: {e}"))?;
-        Ok(Self { instance, import, refs })
+        let instance = import
+            .instantiate_cs(instance_name, false, false)
+            .map_err(|e| format!("{name}: {e}"))?;
+        Ok(Self {
+            instance,
+            import,
+            refs,
+        })
     }
 
     pub fn vr(&self, name: &str) -> Result<u32, String> {
-        self.refs.get(name).copied().ok_or_else(|| format!("no variable {name}"))
+        self.refs
+            .get(name)
+            .copied()
+            .ok_or_else(|| format!("no variable {name}"))
     }
 
     /// Value references of `port[1..6]`.
@@ -124,16 +140,29 @@ impl Fmu {
     pub fn set(&mut self, parameters: &[(String, f64)]) -> Result<(), String> {
         for (name, value) in parameters {
             let vr = self.vr(name)?;
-            self.instance.set_real(&[vr], &[*value]).map_err(|e| format!("set {name}: {e:?}"))?;
+            self.instance
+                .set_real(&[vr], &[*value])
+                .map_err(|e| format!("set {name}: {e:?}"))?;
         }
         Ok(())
     }
 
-    pub fn initialize(&mut self, parameters: &[(String, f64)], start: f64, stop: f64) -> Result<(), String> {
-        self.instance.setup_experiment(None, start, Some(stop)).map_err(|e| format!("{e:?}"))?;
-        self.instance.enter_initialization_mode().map_err(|e| format!("{e:?}"))?;
+    pub fn initialize(
+        &mut self,
+        parameters: &[(String, f64)],
+        start: f64,
+        stop: f64,
+    ) -> Result<(), String> {
+        self.instance
+            .setup_experiment(None, start, Some(stop))
+            .map_err(|e| format!("{e:?}"))?;
+        self.instance
+            .enter_initialization_mode()
+            .map_err(|e| format!("{e:?}"))?;
         self.set(parameters)?;
-        self.instance.exit_initialization_mode().map_err(|e| format!("{e:?}"))?;
+        self.instance
+            .exit_initialization_mode()
+            .map_err(|e| format!("{e:?}"))?;
         Ok(())
     }
 }
@@ -156,7 +185,14 @@ impl Row {
 
     pub fn csv(&self) -> String {
         let mut fields = vec![format!("{:?}", self.time)];
-        for block in [&self.eta, &self.nu, &self.eta_d, &self.tau, &self.tau_d, &self.sliding] {
+        for block in [
+            &self.eta,
+            &self.nu,
+            &self.eta_d,
+            &self.tau,
+            &self.tau_d,
+            &self.sliding,
+        ] {
             fields.extend(block.iter().map(|v| format!("{v:?}")));
         }
         fields.push(format!("{:?}", self.lyapunov));
@@ -212,7 +248,11 @@ impl System {
         if scenario.controller == Controller::Lsm {
             inputs.push("tau_d_hat");
         }
-        let sliding = if scenario.controller == Controller::Lsm { "S" } else { "s" };
+        let sliding = if scenario.controller == Controller::Lsm {
+            "S"
+        } else {
+            "s"
+        };
         let mut monitor = controller.vrs6(sliding)?;
         monitor.push(controller.vr("V")?);
         let refs = Refs {
@@ -224,7 +264,13 @@ impl System {
             controller_tau: controller.vrs6("tau")?,
             controller_monitor: monitor,
         };
-        Ok(Self { plant, controller, trajectory, disturbance, refs })
+        Ok(Self {
+            plant,
+            controller,
+            trajectory,
+            disturbance,
+            refs,
+        })
     }
 
     /// Runs the scenario from t = 0 (Gauss–Seidel: sources and plant outputs at t_k, then
@@ -233,8 +279,10 @@ impl System {
         let started = std::time::Instant::now();
         let (h, stop) = (scenario.step, scenario.stop_time);
         let steps = (stop / h).round() as u64;
-        self.plant.initialize(&scenario.plant_parameters, 0.0, stop)?;
-        self.controller.initialize(&scenario.controller_parameters, 0.0, stop)?;
+        self.plant
+            .initialize(&scenario.plant_parameters, 0.0, stop)?;
+        self.controller
+            .initialize(&scenario.controller_parameters, 0.0, stop)?;
         self.trajectory.initialize(&[], 0.0, stop)?;
         self.disturbance.initialize(&[], 0.0, stop)?;
 
@@ -253,13 +301,26 @@ impl System {
         let mut k = 0u64;
         while k <= steps {
             let t = k as f64 * h;
-            self.trajectory.instance.get_real(&self.refs.reference, &mut reference).map_err(|e| fail("trajectory", e))?;
-            self.disturbance.instance.get_real(&self.refs.tau_d, &mut tau_d).map_err(|e| fail("disturbance", e))?;
-            self.plant.instance.get_real(&self.refs.plant_state, &mut state).map_err(|e| fail("plant", e))?;
+            self.trajectory
+                .instance
+                .get_real(&self.refs.reference, &mut reference)
+                .map_err(|e| fail("trajectory", e))?;
+            self.disturbance
+                .instance
+                .get_real(&self.refs.tau_d, &mut tau_d)
+                .map_err(|e| fail("disturbance", e))?;
+            self.plant
+                .instance
+                .get_real(&self.refs.plant_state, &mut state)
+                .map_err(|e| fail("plant", e))?;
             controller_inputs[..12].copy_from_slice(&state);
             controller_inputs[12..30].copy_from_slice(&reference);
             if scenario.controller == Controller::Lsm {
-                let hat = if scenario.lsm_knows_disturbance { tau_d } else { [0.0; 6] };
+                let hat = if scenario.lsm_knows_disturbance {
+                    tau_d
+                } else {
+                    [0.0; 6]
+                };
                 controller_inputs[30..36].copy_from_slice(&hat);
             }
             calls += 3;
@@ -267,15 +328,27 @@ impl System {
                 diverged = Some((t, "the state exceeded 1e6 in magnitude".to_string()));
                 break;
             }
-            self.controller.instance.set_real(&self.refs.controller_inputs, &controller_inputs).map_err(|e| fail("controller inputs", e))?;
-            self.controller.instance.get_real(&self.refs.controller_tau, &mut tau).map_err(|e| fail("controller", e))?;
+            self.controller
+                .instance
+                .set_real(&self.refs.controller_inputs, &controller_inputs)
+                .map_err(|e| fail("controller inputs", e))?;
+            self.controller
+                .instance
+                .get_real(&self.refs.controller_tau, &mut tau)
+                .map_err(|e| fail("controller", e))?;
             plant_inputs[..6].copy_from_slice(&tau);
             plant_inputs[6..].copy_from_slice(&tau_d);
-            self.plant.instance.set_real(&self.refs.plant_inputs, &plant_inputs).map_err(|e| fail("plant inputs", e))?;
+            self.plant
+                .instance
+                .set_real(&self.refs.plant_inputs, &plant_inputs)
+                .map_err(|e| fail("plant inputs", e))?;
             calls += 3;
             metrics.add(t, &state, &reference, &tau);
-            if k as usize % scenario.log_every == 0 {
-                self.controller.instance.get_real(&self.refs.controller_monitor, &mut monitor).map_err(|e| fail("controller", e))?;
+            if (k as usize).is_multiple_of(scenario.log_every) {
+                self.controller
+                    .instance
+                    .get_real(&self.refs.controller_monitor, &mut monitor)
+                    .map_err(|e| fail("controller", e))?;
                 calls += 1;
                 let six = |a: &[f64]| -> [f64; 6] { a[..6].try_into().expect("six values") };
                 rows.push(Row {
@@ -299,8 +372,14 @@ impl System {
                     break;
                 }
             }
-            for (name, fmu) in [("controller", &self.controller), ("trajectory", &self.trajectory), ("disturbance", &self.disturbance)] {
-                fmu.instance.do_step(t, h, true).map_err(|e| fail(name, e))?;
+            for (name, fmu) in [
+                ("controller", &self.controller),
+                ("trajectory", &self.trajectory),
+                ("disturbance", &self.disturbance),
+            ] {
+                fmu.instance
+                    .do_step(t, h, true)
+                    .map_err(|e| fail(name, e))?;
             }
             calls += 4;
             k += 1;

@@ -83,7 +83,11 @@ impl MetricsAccumulator {
 
     /// One sample at time t: plant state [η; ν], reference [η_d; η̇_d; η̈_d], thrust τ.
     pub fn add(&mut self, t: f64, state: &[f64; 12], reference: &[f64; 18], tau: &[f64; 6]) {
-        let e = [state[0] - reference[0], state[1] - reference[1], state[2] - reference[2]];
+        let e = [
+            state[0] - reference[0],
+            state[1] - reference[1],
+            state[2] - reference[2],
+        ];
         self.errors.push((t, e));
         if t >= RMS_FROM {
             self.squared_sum += e.iter().map(|x| x * x).sum::<f64>();
@@ -110,7 +114,11 @@ impl MetricsAccumulator {
     /// The time after which ‖e‖ < TOLERANCE for every sample of [from, to), or None if it
     /// is still above at the last sample of that window.
     fn settled_after(&self, from: f64, to: f64) -> Option<f64> {
-        let window: Vec<&(f64, [f64; 3])> = self.errors.iter().filter(|(t, _)| *t >= from && *t < to).collect();
+        let window: Vec<&(f64, [f64; 3])> = self
+            .errors
+            .iter()
+            .filter(|(t, _)| *t >= from && *t < to)
+            .collect();
         let norm = |e: &[f64; 3]| (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]).sqrt();
         match window.iter().rposition(|(_, e)| norm(e) >= TOLERANCE) {
             None => Some(0.0),
@@ -122,7 +130,11 @@ impl MetricsAccumulator {
     pub fn finish(self) -> Metrics {
         let end = self.errors.last().map(|(t, _)| *t + self.h).unwrap_or(0.0);
         let convergence_time = self.settled_after(0.0, JUMP_TIME.min(end));
-        let recovery_time = if end > JUMP_TIME { self.settled_after(JUMP_TIME, end) } else { None };
+        let recovery_time = if end > JUMP_TIME {
+            self.settled_after(JUMP_TIME, end)
+        } else {
+            None
+        };
         let mut max_error = [0.0f64; 3];
         for (t, e) in &self.errors {
             if in_steady_window(*t) {
@@ -131,9 +143,19 @@ impl MetricsAccumulator {
                 }
             }
         }
-        let per_second = |v: f64| if self.steady_time > 0.0 { v / self.steady_time } else { 0.0 };
+        let per_second = |v: f64| {
+            if self.steady_time > 0.0 {
+                v / self.steady_time
+            } else {
+                0.0
+            }
+        };
         Metrics {
-            rms_position_error: if self.squared_count > 0 { (self.squared_sum / self.squared_count as f64).sqrt() } else { f64::NAN },
+            rms_position_error: if self.squared_count > 0 {
+                (self.squared_sum / self.squared_count as f64).sqrt()
+            } else {
+                f64::NAN
+            },
             convergence_time,
             recovery_time,
             max_error_steady: max_error,
@@ -155,7 +177,13 @@ mod tests {
         let mut m = MetricsAccumulator::new(0.5);
         for k in 0..60 {
             let t = k as f64 * 0.5;
-            let e = if t < 3.0 { 1.0 } else if t < 25.0 { 0.01 } else { -0.02 };
+            let e = if t < 3.0 {
+                1.0
+            } else if t < 25.0 {
+                0.01
+            } else {
+                -0.02
+            };
             let mut state = [0.0; 12];
             state[0] = e;
             m.add(t, &state, &[0.0; 18], &[0.0; 6]);

@@ -164,33 +164,39 @@ impl<M: Model> Instance<M> {
         let info = M::info();
         let initialized = !matches!(self.state, Instantiated | InitializationMode);
         for &vr in vrs {
-            let Some(v) = info.variable(vr) else {
+            let Some(access) = info.access.get(vr as usize) else {
                 return Err(error(format!(
                     "unknown value reference {vr} (this FMU has 0..{})",
                     info.variables.len().saturating_sub(1)
                 )));
             };
-            if !base.accepts(&v.kind) {
-                return Err(error(format!(
-                    "value reference {vr} ({}) is a {}, not a {base:?}",
-                    v.name,
-                    v.type_name()
-                )));
-            }
-            if write && !v.settable(initialized) {
-                let why = match v.causality {
-                    Causality::Parameter => {
-                        "a fixed parameter can only be set before fmi2ExitInitializationMode"
-                    }
-                    _ => "only inputs and parameters can be set",
-                };
-                return Err(error(format!(
-                    "cannot set {} (value reference {vr}): {why}",
-                    v.name
-                )));
+            if access.base != base || (write && !access.settable(initialized)) {
+                return Err(self.reference_error(vr, base));
             }
         }
         Ok(())
+    }
+
+    /// The message for a value reference that exists but does not fit the call.
+    fn reference_error(&self, vr: u32, base: BaseType) -> FmiError {
+        let v = &M::info().variables[vr as usize];
+        if M::info().access[vr as usize].base != base {
+            return error(format!(
+                "value reference {vr} ({}) is a {}, not a {base:?}",
+                v.name,
+                v.type_name()
+            ));
+        }
+        let why = match v.causality {
+            Causality::Parameter => {
+                "a fixed parameter can only be set before fmi2ExitInitializationMode"
+            }
+            _ => "only inputs and parameters can be set",
+        };
+        error(format!(
+            "cannot set {} (value reference {vr}): {why}",
+            v.name
+        ))
     }
 
     /// Builds the model from the parameters if that has not happened yet.
@@ -223,22 +229,24 @@ impl<M: Model> Instance<M> {
         vrs: &[u32],
         values: &[T],
         base: BaseType,
-        convert: impl Fn(T, &Kind) -> Result<f64, String>,
+        convert: impl Fn(T, u32) -> Result<f64, String>,
     ) -> FmiResult {
         self.require(WRITABLE, "fmi2Set*")?;
         self.check_references(vrs, base, true)?;
         let info = M::info();
         // Two passes: every value is checked before the first one is written.
         for (&vr, &value) in vrs.iter().zip(values) {
-            let v = &info.variables[vr as usize];
-            convert(value, &v.kind)
-                .map_err(|why| error(format!("{} (value reference {vr}): {why}", v.name)))?;
+            convert(value, vr).map_err(|why| {
+                error(format!(
+                    "{} (value reference {vr}): {why}",
+                    info.variables[vr as usize].name
+                ))
+            })?;
         }
         let mut parameter_changed = false;
         for (&vr, &value) in vrs.iter().zip(values) {
-            let v = &info.variables[vr as usize];
-            parameter_changed |= v.causality == Causality::Parameter;
-            let x = convert(value, &v.kind).expect("checked in the first pass");
+            parameter_changed |= info.access[vr as usize].causality == Causality::Parameter;
+            let x = convert(value, vr).expect("checked in the first pass");
             self.values.set_real(vr, x);
         }
         if parameter_changed {
@@ -254,7 +262,7 @@ impl<M: Model> Instance<M> {
         let info = M::info();
         if vrs
             .iter()
-            .any(|&vr| info.variables[vr as usize].causality == Causality::Output)
+            .any(|&vr| info.access[vr as usize].causality == Causality::Output)
         {
             self.ensure_outputs()?;
         }
@@ -398,20 +406,22 @@ impl<M: Model> Slave for Instance<M> {
 
     fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> FmiResult {
         self.trace(|| format!("fmi2SetInteger(vr={vrs:?}, value={values:?})"));
-        self.write(vrs, values, BaseType::Integer, |x, kind| match kind {
-            Kind::Enumeration(e) if !e.contains(x) => {
-                let items: Vec<String> = e
-                    .items
-                    .iter()
-                    .map(|(n, v, _)| format!("{v} = {n}"))
-                    .collect();
-                Err(format!(
-                    "{x} is not an item of {} ({})",
-                    e.name,
-                    items.join(", ")
-                ))
+        self.write(vrs, values, BaseType::Integer, |x, vr| {
+            match M::info().variables[vr as usize].kind {
+                Kind::Enumeration(e) if !e.contains(x) => {
+                    let items: Vec<String> = e
+                        .items
+                        .iter()
+                        .map(|(n, v, _)| format!("{v} = {n}"))
+                        .collect();
+                    Err(format!(
+                        "{x} is not an item of {} ({})",
+                        e.name,
+                        items.join(", ")
+                    ))
+                }
+                _ => Ok(x as f64),
             }
-            _ => Ok(x as f64),
         })
     }
 

@@ -80,15 +80,6 @@ impl Variable {
         }
     }
 
-    /// Whether fmi2Set* may write it in the given phase of the instance's life.
-    pub fn settable(&self, initialized: bool) -> bool {
-        match self.causality {
-            Causality::Input => true,
-            Causality::Parameter => !initialized || self.variability == Variability::Tunable,
-            Causality::Output | Causality::Independent => false,
-        }
-    }
-
     pub fn type_name(&self) -> &'static str {
         match self.kind {
             Kind::Real { .. } => "Real",
@@ -106,17 +97,6 @@ pub enum BaseType {
     Integer,
     Boolean,
     String,
-}
-
-impl BaseType {
-    pub fn accepts(self, kind: &Kind) -> bool {
-        matches!(
-            (self, kind),
-            (BaseType::Real, Kind::Real { .. })
-                | (BaseType::Integer, Kind::Integer | Kind::Enumeration(_))
-                | (BaseType::Boolean, Kind::Boolean)
-        )
-    }
 }
 
 /// The component names of a 6-vector in η, ν or τ order (SPEC §1).
@@ -399,6 +379,39 @@ impl TableBuilder {
     }
 }
 
+/// What the get/set checks need of a variable, packed small so that the per-call checks
+/// stay in cache (the full [`Variable`] carries names and descriptions).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Access {
+    pub base: BaseType,
+    pub causality: Causality,
+    pub tunable: bool,
+}
+
+impl Access {
+    fn of(v: &Variable) -> Self {
+        let base = match v.kind {
+            Kind::Real { .. } => BaseType::Real,
+            Kind::Integer | Kind::Enumeration(_) => BaseType::Integer,
+            Kind::Boolean => BaseType::Boolean,
+        };
+        Self {
+            base,
+            causality: v.causality,
+            tunable: v.variability == Variability::Tunable,
+        }
+    }
+
+    /// Whether fmi2Set* may write it in the given phase of the instance's life.
+    pub fn settable(&self, initialized: bool) -> bool {
+        match self.causality {
+            Causality::Input => true,
+            Causality::Parameter => !initialized || self.tunable,
+            Causality::Output | Causality::Independent => false,
+        }
+    }
+}
+
 /// Everything an FMU declares about itself, from which its modelDescription.xml is made.
 #[derive(Debug)]
 pub struct ModelInfo {
@@ -407,6 +420,8 @@ pub struct ModelInfo {
     pub model_identifier: &'static str,
     pub description: &'static str,
     pub variables: Vec<Variable>,
+    /// [`Access`] of each variable, by value reference.
+    pub access: Vec<Access>,
     /// DefaultExperiment: (start, stop, tolerance, step size).
     pub default_experiment: (f64, f64, Option<f64>, f64),
     /// GUID, a name-based UUID of the rest of the description (set by `ModelInfo::new`).
@@ -426,6 +441,7 @@ impl ModelInfo {
             model_name,
             model_identifier,
             description,
+            access: variables.iter().map(Access::of).collect(),
             variables,
             default_experiment,
             guid: String::new(),

@@ -22,7 +22,9 @@ fn run() -> Result<(), String> {
     let mut log_interval = 0.1;
     let mut args = std::env::args().skip(1);
     let number = |v: Option<String>, what: &str| -> Result<f64, String> {
-        v.ok_or(format!("{what} needs a value"))?.parse::<f64>().map_err(|e| format!("{what}: {e}"))
+        v.ok_or(format!("{what} needs a value"))?
+            .parse::<f64>()
+            .map_err(|e| format!("{what}: {e}"))
     };
     while let Some(arg) = args.next() {
         match arg.as_str() {
@@ -37,7 +39,9 @@ fn run() -> Result<(), String> {
             "--step" => step = number(args.next(), "--step")?,
             "--stop" => stop = number(args.next(), "--stop")?,
             "--log-interval" => log_interval = number(args.next(), "--log-interval")?,
-            "--vehicle" => vehicle = Some(PathBuf::from(args.next().ok_or("--vehicle needs a file")?)),
+            "--vehicle" => {
+                vehicle = Some(PathBuf::from(args.next().ok_or("--vehicle needs a file")?))
+            }
             "--lsm-knows-disturbance" => knows_disturbance = true,
             "--csv" => csv = Some(PathBuf::from(args.next().ok_or("--csv needs a file")?)),
             other => return Err(format!("unknown argument {other}")),
@@ -55,14 +59,19 @@ fn run() -> Result<(), String> {
     let mut system = System::load(&fmus, &scenario)?;
     let result = system.run(&scenario)?;
     if let Some(path) = csv {
-        let mut out = std::io::BufWriter::new(std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?);
+        let mut out = std::io::BufWriter::new(
+            std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?,
+        );
         writeln!(out, "{}", Row::HEADER).map_err(|e| e.to_string())?;
         for row in &result.rows {
             writeln!(out, "{}", row.csv()).map_err(|e| e.to_string())?;
         }
     }
     let diverged = match &result.diverged {
-        Some((t, why)) => format!("{{\"time\": {t:?}, \"reason\": \"{}\"}}", why.replace('"', "'")),
+        Some((t, why)) => format!(
+            "{{\"time\": {t:?}, \"reason\": \"{}\"}}",
+            why.replace('"', "'")
+        ),
         None => "null".into(),
     };
     println!(
