@@ -15,5 +15,10 @@ export PATH="$VENV/bin:$PATH"
 if [ -z "${LIBCLANG_PATH:-}" ]; then
   LIBCLANG_PATH="$("$VENV/bin/python" -c 'import clang, os; print(os.path.join(os.path.dirname(clang.__file__), "native"))')"
   export LIBCLANG_PATH
+  # The wheel ships libclang without clang's own headers (stddef.h); the C compiler's
+  # are equivalent for the FMI headers.
+  if [ -z "${BINDGEN_EXTRA_CLANG_ARGS:-}" ] && command -v cc >/dev/null 2>&1; then
+    export BINDGEN_EXTRA_CLANG_ARGS="-isystem $(cc -print-file-name=include)"
+  fi
 fi
 cd "$ROOT"

@@ -66,21 +66,7 @@ fn guids_are_distinct_and_follow_the_table() {
 fn fmu_build_is_reproducible() {
     let first = common::fmu_dir();
     let second = std::env::temp_dir().join(format!("rov-fmu-repro-{}", std::process::id()));
-    let status = std::process::Command::new(env!("CARGO"))
-        .args([
-            "run",
-            "--quiet",
-            "--release",
-            "-p",
-            "fmu-build",
-            "--",
-            "--out",
-        ])
-        .arg(&second)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .status()
-        .unwrap();
-    assert!(status.success());
+    common::run_fmu_build(&second);
     for entry in catalogue() {
         let name = format!("{}.fmu", (entry.info)().model_identifier);
         let a = std::fs::read(first.join(&name)).unwrap();

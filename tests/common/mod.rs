@@ -80,28 +80,34 @@ impl Sim {
     }
 }
 
+/// Runs fmu-build (release) with the FMUs written to `out`.
+pub fn run_fmu_build(out: &std::path::Path) {
+    let status = std::process::Command::new(env!("CARGO"))
+        .args([
+            "run",
+            "--quiet",
+            "--release",
+            "-p",
+            "fmu-build",
+            "--",
+            "--out",
+        ])
+        .arg(out)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .status()
+        .expect("run fmu-build");
+    assert!(status.success(), "fmu-build failed");
+}
+
 /// Builds the FMUs once per test binary with fmu-build and returns their folder.
 pub fn fmu_dir() -> std::path::PathBuf {
     static BUILT: std::sync::OnceLock<std::path::PathBuf> = std::sync::OnceLock::new();
     BUILT
         .get_or_init(|| {
-            let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-            let out = root.join("target").join("fmu");
-            let status = std::process::Command::new(env!("CARGO"))
-                .args([
-                    "run",
-                    "--quiet",
-                    "--release",
-                    "-p",
-                    "fmu-build",
-                    "--",
-                    "--out",
-                ])
-                .arg(&out)
-                .current_dir(&root)
-                .status()
-                .expect("run fmu-build");
-            assert!(status.success(), "fmu-build failed");
+            let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("target")
+                .join("fmu");
+            run_fmu_build(&out);
             out
         })
         .clone()
