@@ -6,9 +6,11 @@
 //! nothing unwinds into the master.
 
 use std::any::Any;
+use std::cell::Cell;
 use std::collections::BTreeSet;
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Mutex;
 
 use fmi_sys::fmi2 as sys;
@@ -31,6 +33,37 @@ struct SavedState {
 /// never ours, or garbage) is refused before it is dereferenced.
 static LIVE_COMPONENTS: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
 static LIVE_STATES: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
+
+/// Bumped by every fmi2FreeInstance: a thread's cache of checked pointers is only trusted
+/// while no instance has been freed since it was filled.
+static FREE_GENERATION: AtomicU64 = AtomicU64::new(0);
+
+thread_local! {
+    /// Components this thread found registered, with the free generation of that check.
+    /// A master steps a handful of instances in turn, so a few slots avoid the lock on
+    /// nearly every call.
+    static CHECKED: Cell<[(usize, u64); 8]> = const { Cell::new([(0, u64::MAX); 8]) };
+}
+
+/// Whether `c` is a live component of this library.
+fn is_live(c: sys::fmi2Component) -> bool {
+    let address = c as usize;
+    if address == 0 {
+        return false;
+    }
+    let generation = FREE_GENERATION.load(Ordering::Acquire);
+    let mut checked = CHECKED.get();
+    if checked.contains(&(address, generation)) {
+        return true;
+    }
+    if !registry(&LIVE_COMPONENTS).contains(&address) {
+        return false;
+    }
+    checked.rotate_right(1);
+    checked[0] = (address, generation);
+    CHECKED.set(checked);
+    true
+}
 
 fn registry(
     set: &'static Mutex<BTreeSet<usize>>,
@@ -59,7 +92,7 @@ fn with_instance(
     function: &str,
     f: impl FnOnce(&mut dyn Slave) -> FmiResult,
 ) -> sys::fmi2Status {
-    if c.is_null() || !registry(&LIVE_COMPONENTS).contains(&(c as usize)) {
+    if !is_live(c) {
         // No instance, so no logger to tell: the status is all the master gets.
         return status(Status::Error);
     }
@@ -217,6 +250,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
 pub unsafe extern "C" fn fmi2FreeInstance(c: sys::fmi2Component) {
     let removed = !c.is_null() && registry(&LIVE_COMPONENTS).remove(&(c as usize));
     if removed {
+        FREE_GENERATION.fetch_add(1, Ordering::AcqRel);
         // SAFETY: it was registered, so it came from Box::into_raw and is freed once.
         let component = unsafe { Box::from_raw(c as *mut Component) };
         let _ = catch_unwind(AssertUnwindSafe(move || drop(component)));

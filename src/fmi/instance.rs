@@ -395,13 +395,27 @@ impl<M: Model> Slave for Instance<M> {
 
     fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> FmiResult {
         self.trace(|| format!("fmi2SetReal(vr={vrs:?}, value={values:?})"));
-        self.write(vrs, values, BaseType::Real, |x, _| {
-            if x.is_finite() {
-                Ok(x)
-            } else {
-                Err(format!("value must be finite, got {x}"))
-            }
-        })
+        // The hot path of every master: one check pass, one copy pass, no conversion.
+        self.require(WRITABLE, "fmi2SetReal")?;
+        self.check_references(vrs, BaseType::Real, true)?;
+        if let Some(i) = values.iter().position(|x| !x.is_finite()) {
+            let name = &M::info().variables[vrs[i] as usize].name;
+            return Err(error(format!(
+                "{name} (value reference {}): value must be finite, got {}",
+                vrs[i], values[i]
+            )));
+        }
+        let access = &M::info().access;
+        let mut parameter_changed = false;
+        for (&vr, &x) in vrs.iter().zip(values) {
+            parameter_changed |= access[vr as usize].causality == Causality::Parameter;
+            self.values.set_real(vr, x);
+        }
+        if parameter_changed {
+            self.model = None;
+        }
+        self.outputs_current = false;
+        Ok(Status::Ok)
     }
 
     fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> FmiResult {
