@@ -26,21 +26,8 @@ fn checked_in_descriptions_match_the_tables() {
 
 #[test]
 fn checked_in_parameter_sets_match_the_tables() {
-    let status = std::process::Command::new(env!("CARGO"))
-        .args([
-            "run",
-            "--quiet",
-            "--release",
-            "-p",
-            "fmu-build",
-            "--",
-            "--check",
-        ])
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .status()
-        .unwrap();
     assert!(
-        status.success(),
+        common::fmu_build(&["--check".as_ref()]),
         "modelDescription/ or parameters/ is stale"
     );
 }

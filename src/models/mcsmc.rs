@@ -9,6 +9,7 @@ use crate::control::mcsmc::{mcsmc, Formulation, McsmcGains};
 use crate::fmi::variables::{EnumerationType, BODY_VELOCITY};
 use crate::fmi::{Model, ModelInfo, StepError, TableBuilder, Values, Vec6Ref};
 use crate::models::controller_ports::{positive, ControllerPorts};
+use crate::models::vehicle_parameters::LINEAR_DAMPING_UNITS;
 use crate::physics::VehicleModel;
 
 pub static FORMULATION: EnumerationType = EnumerationType {
@@ -60,14 +61,7 @@ fn definition() -> &'static (ModelInfo, Ports) {
         let k_d = t.real_parameter6(
             "K_D",
             &BODY_VELOCITY,
-            [
-                Some("N.s/m"),
-                Some("N.s/m"),
-                Some("N.s/m"),
-                Some("N.m.s/rad"),
-                Some("N.m.s/rad"),
-                Some("N.m.s/rad"),
-            ],
+            LINEAR_DAMPING_UNITS,
             defaults.k_d.into(),
             "Sliding-variable gain K_D",
         );

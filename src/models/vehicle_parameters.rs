@@ -25,6 +25,16 @@ pub struct VehicleParameters {
 }
 
 const AXES: [&str; 3] = ["x", "y", "z"];
+
+/// Units of a force per velocity in each degree of freedom (D_L, and the MCSMC gain K_D).
+pub const LINEAR_DAMPING_UNITS: [Option<&str>; 6] = [
+    Some("N.s/m"),
+    Some("N.s/m"),
+    Some("N.s/m"),
+    Some("N.m.s/rad"),
+    Some("N.m.s/rad"),
+    Some("N.m.s/rad"),
+];
 const DOF: Components = BODY_FORCE;
 
 fn dof_name(i: usize) -> &'static str {
@@ -122,14 +132,7 @@ impl VehicleParameters {
         let linear_damping = t.real_parameter6(
             "D_L",
             &DOF,
-            [
-                Some("N.s/m"),
-                Some("N.s/m"),
-                Some("N.s/m"),
-                Some("N.m.s/rad"),
-                Some("N.m.s/rad"),
-                Some("N.m.s/rad"),
-            ],
+            LINEAR_DAMPING_UNITS,
             defaults.linear_damping.into(),
             &format!("{whose} linear damping"),
         );

@@ -80,23 +80,23 @@ impl Sim {
     }
 }
 
-/// Runs fmu-build (release) with the FMUs written to `out`.
-pub fn run_fmu_build(out: &std::path::Path) {
-    let status = std::process::Command::new(env!("CARGO"))
-        .args([
-            "run",
-            "--quiet",
-            "--release",
-            "-p",
-            "fmu-build",
-            "--",
-            "--out",
-        ])
-        .arg(out)
+/// Runs fmu-build (release) with `args`; whether it succeeded.
+pub fn fmu_build(args: &[&std::ffi::OsStr]) -> bool {
+    std::process::Command::new(env!("CARGO"))
+        .args(["run", "--quiet", "--release", "-p", "fmu-build", "--"])
+        .args(args)
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .status()
-        .expect("run fmu-build");
-    assert!(status.success(), "fmu-build failed");
+        .expect("run fmu-build")
+        .success()
+}
+
+/// Runs fmu-build with the FMUs written to `out`.
+pub fn run_fmu_build(out: &std::path::Path) {
+    assert!(
+        fmu_build(&["--out".as_ref(), out.as_os_str()]),
+        "fmu-build failed"
+    );
 }
 
 /// Builds the FMUs once per test binary with fmu-build and returns their folder.
