@@ -27,11 +27,47 @@ impl std::fmt::Display for PitchSingularity {
     }
 }
 
+/// Sines and cosines of the Euler angles, computed once for R, T and T⁻¹.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct EulerTrig {
+    sphi: f64,
+    cphi: f64,
+    sth: f64,
+    cth: f64,
+    spsi: f64,
+    cpsi: f64,
+}
+
+impl EulerTrig {
+    fn new(phi: f64, theta: f64, psi: f64) -> Self {
+        let (sphi, cphi) = phi.sin_cos();
+        let (sth, cth) = theta.sin_cos();
+        let (spsi, cpsi) = psi.sin_cos();
+        Self {
+            sphi,
+            cphi,
+            sth,
+            cth,
+            spsi,
+            cpsi,
+        }
+    }
+}
+
 /// E1: rotation matrix from {b} to {n}, R = Rz(ψ) Ry(θ) Rx(φ) (MSS `Rzyx`).
 pub fn rzyx(phi: f64, theta: f64, psi: f64) -> Matrix3<f64> {
-    let (sphi, cphi) = phi.sin_cos();
-    let (sth, cth) = theta.sin_cos();
-    let (spsi, cpsi) = psi.sin_cos();
+    rotation(&EulerTrig::new(phi, theta, psi))
+}
+
+fn rotation(a: &EulerTrig) -> Matrix3<f64> {
+    let EulerTrig {
+        sphi,
+        cphi,
+        sth,
+        cth,
+        spsi,
+        cpsi,
+    } = *a;
     Matrix3::new(
         cpsi * cth,
         -spsi * cphi + cpsi * sth * sphi,
@@ -47,8 +83,17 @@ pub fn rzyx(phi: f64, theta: f64, psi: f64) -> Matrix3<f64> {
 
 /// E1: Euler-angle rate transformation, [φ̇ θ̇ ψ̇]ᵀ = T(φ, θ) [p q r]ᵀ (MSS `Tzyx`).
 pub fn tzyx(phi: f64, theta: f64) -> Result<Matrix3<f64>, PitchSingularity> {
-    let (sphi, cphi) = phi.sin_cos();
-    let (sth, cth) = theta.sin_cos();
+    rate_transform(&EulerTrig::new(phi, theta, 0.0), theta)
+}
+
+fn rate_transform(a: &EulerTrig, theta: f64) -> Result<Matrix3<f64>, PitchSingularity> {
+    let EulerTrig {
+        sphi,
+        cphi,
+        sth,
+        cth,
+        ..
+    } = *a;
     if cth.abs() < PITCH_SINGULARITY_COS || !cth.is_finite() {
         return Err(PitchSingularity { theta });
     }
@@ -68,8 +113,17 @@ pub fn tzyx(phi: f64, theta: f64) -> Result<Matrix3<f64>, PitchSingularity> {
 
 /// Inverse of T(φ, θ) in closed form: [p q r]ᵀ = T⁻¹ [φ̇ θ̇ ψ̇]ᵀ. Defined everywhere.
 pub fn tzyx_inverse(phi: f64, theta: f64) -> Matrix3<f64> {
-    let (sphi, cphi) = phi.sin_cos();
-    let (sth, cth) = theta.sin_cos();
+    rate_transform_inverse(&EulerTrig::new(phi, theta, 0.0))
+}
+
+fn rate_transform_inverse(a: &EulerTrig) -> Matrix3<f64> {
+    let EulerTrig {
+        sphi,
+        cphi,
+        sth,
+        cth,
+        ..
+    } = *a;
     Matrix3::new(
         1.0,
         0.0,
@@ -92,20 +146,19 @@ pub struct Jacobian {
     pub t: Matrix3<f64>,
     /// T⁻¹(φ, θ).
     pub t_inv: Matrix3<f64>,
-    phi: f64,
-    theta: f64,
+    trig: EulerTrig,
 }
 
 impl Jacobian {
     /// E1: J(η) at the attitude of `eta`; fails at pitch ±90°.
     pub fn new(eta: &Vector6<f64>) -> Result<Self, PitchSingularity> {
         let (phi, theta, psi) = (eta[3], eta[4], eta[5]);
+        let trig = EulerTrig::new(phi, theta, psi);
         Ok(Self {
-            r: rzyx(phi, theta, psi),
-            t: tzyx(phi, theta)?,
-            t_inv: tzyx_inverse(phi, theta),
-            phi,
-            theta,
+            r: rotation(&trig),
+            t: rate_transform(&trig, theta)?,
+            t_inv: rate_transform_inverse(&trig),
+            trig,
         })
     }
 
@@ -141,8 +194,13 @@ impl Jacobian {
         let euler_rates = self.t * omega;
         let (phi_dot, theta_dot) = (euler_rates[0], euler_rates[1]);
         let r_dot = self.r * smtrx(&omega);
-        let (sphi, cphi) = self.phi.sin_cos();
-        let (sth, cth) = self.theta.sin_cos();
+        let EulerTrig {
+            sphi,
+            cphi,
+            sth,
+            cth,
+            ..
+        } = self.trig;
         let tth = sth / cth;
         let sec2 = 1.0 / (cth * cth);
         let dt_dphi = Matrix3::new(
