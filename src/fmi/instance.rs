@@ -116,6 +116,25 @@ pub struct Instance<M: Model> {
     /// Whether the outputs in `values` belong to the current state and inputs.
     outputs_current: bool,
     last_step_status: Status,
+    /// Reference lists that passed [`Instance::check_references`] recently: masters pass
+    /// the same few lists every step, so a repeat costs one comparison.
+    checked: [CheckedReferences; 4],
+    next_checked: usize,
+}
+
+/// A reference list that passed the checks for one kind of call, and what it touches.
+#[derive(Debug, Clone, Default, PartialEq)]
+struct CheckedReferences {
+    call: Option<(BaseType, bool, bool)>,
+    vrs: Vec<u32>,
+    touches: Touches,
+}
+
+/// Which causalities a checked reference list contains.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+struct Touches {
+    parameter: bool,
+    output: bool,
 }
 
 fn error(message: impl Into<String>) -> FmiError {
@@ -134,6 +153,8 @@ impl<M: Model> Instance<M> {
             stop_time: None,
             outputs_current: false,
             last_step_status: Status::Ok,
+            checked: Default::default(),
+            next_checked: 0,
         }
     }
 
@@ -159,10 +180,16 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// Checks every value reference of a get/set call before anything is touched.
-    fn check_references(&self, vrs: &[u32], base: BaseType, write: bool) -> FmiResult<()> {
-        let info = M::info();
+    /// Checks every value reference of a get/set call before anything is touched, and
+    /// tells whether the list contains parameters or outputs.
+    fn check_references(&mut self, vrs: &[u32], base: BaseType, write: bool) -> FmiResult<Touches> {
         let initialized = !matches!(self.state, Instantiated | InitializationMode);
+        let call = Some((base, write, initialized));
+        if let Some(hit) = self.checked.iter().find(|c| c.call == call && c.vrs == vrs) {
+            return Ok(hit.touches);
+        }
+        let info = M::info();
+        let mut touches = Touches::default();
         for &vr in vrs {
             let Some(access) = info.access.get(vr as usize) else {
                 return Err(error(format!(
@@ -173,8 +200,16 @@ impl<M: Model> Instance<M> {
             if access.base != base || (write && !access.settable(initialized)) {
                 return Err(self.reference_error(vr, base));
             }
+            touches.parameter |= access.causality == Causality::Parameter;
+            touches.output |= access.causality == Causality::Output;
         }
-        Ok(())
+        let slot = &mut self.checked[self.next_checked];
+        slot.call = call;
+        slot.vrs.clear();
+        slot.vrs.extend_from_slice(vrs);
+        slot.touches = touches;
+        self.next_checked = (self.next_checked + 1) % self.checked.len();
+        Ok(touches)
     }
 
     /// The message for a value reference that exists but does not fit the call.
@@ -232,7 +267,7 @@ impl<M: Model> Instance<M> {
         convert: impl Fn(T, u32) -> Result<f64, String>,
     ) -> FmiResult {
         self.require(WRITABLE, "fmi2Set*")?;
-        self.check_references(vrs, base, true)?;
+        let touches = self.check_references(vrs, base, true)?;
         let info = M::info();
         // Two passes: every value is checked before the first one is written.
         for (&vr, &value) in vrs.iter().zip(values) {
@@ -243,13 +278,11 @@ impl<M: Model> Instance<M> {
                 ))
             })?;
         }
-        let mut parameter_changed = false;
         for (&vr, &value) in vrs.iter().zip(values) {
-            parameter_changed |= info.access[vr as usize].causality == Causality::Parameter;
             let x = convert(value, vr).expect("checked in the first pass");
             self.values.set_real(vr, x);
         }
-        if parameter_changed {
+        if touches.parameter {
             self.model = None;
         }
         self.outputs_current = false;
@@ -258,12 +291,7 @@ impl<M: Model> Instance<M> {
 
     fn read(&mut self, vrs: &[u32], base: BaseType) -> FmiResult<()> {
         self.require(READABLE, "fmi2Get*")?;
-        self.check_references(vrs, base, false)?;
-        let info = M::info();
-        if vrs
-            .iter()
-            .any(|&vr| info.access[vr as usize].causality == Causality::Output)
-        {
+        if self.check_references(vrs, base, false)?.output {
             self.ensure_outputs()?;
         }
         Ok(())
@@ -397,7 +425,7 @@ impl<M: Model> Slave for Instance<M> {
         self.trace(|| format!("fmi2SetReal(vr={vrs:?}, value={values:?})"));
         // The hot path of every master: one check pass, one copy pass, no conversion.
         self.require(WRITABLE, "fmi2SetReal")?;
-        self.check_references(vrs, BaseType::Real, true)?;
+        let touches = self.check_references(vrs, BaseType::Real, true)?;
         if let Some(i) = values.iter().position(|x| !x.is_finite()) {
             let name = &M::info().variables[vrs[i] as usize].name;
             return Err(error(format!(
@@ -405,13 +433,11 @@ impl<M: Model> Slave for Instance<M> {
                 vrs[i], values[i]
             )));
         }
-        let access = &M::info().access;
-        let mut parameter_changed = false;
+        let store = self.values.as_mut_slice();
         for (&vr, &x) in vrs.iter().zip(values) {
-            parameter_changed |= access[vr as usize].causality == Causality::Parameter;
-            self.values.set_real(vr, x);
+            store[vr as usize] = x;
         }
-        if parameter_changed {
+        if touches.parameter {
             self.model = None;
         }
         self.outputs_current = false;
