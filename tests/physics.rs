@@ -254,3 +254,24 @@ fn default_integrator_agrees_with_fine_reference() {
     println!("after 200 s: position error {position_error:.3e} m, attitude {angle_error:.3e} rad, velocity {velocity_error:.3e}");
     assert!(position_error < 1e-6 && angle_error < 1e-7 && velocity_error < 1e-7);
 }
+
+/// ν̇ is computed only when read, and always for the current inputs and state.
+#[test]
+fn nu_dot_follows_inputs_and_steps() {
+    let mut sim = Sim::new::<RovPlant>();
+    sim.initialize(0.0);
+    let mass = Vehicle::bluerov2_heavy().mass + 6.36;
+    sim.get6("eta");
+    sim.set("tau[1]", 20.0);
+    let first = sim.get("nu_dot[1]");
+    assert!((first - 20.0 / mass).abs() < 1e-3, "{first}");
+    sim.get6("nu");
+    sim.set("tau[1]", -20.0);
+    assert!(sim.get("nu_dot[1]") < 0.0);
+    sim.set("tau[1]", 20.0);
+    assert_eq!(sim.get("nu_dot[1]"), first);
+    sim.step(0.0, 0.5);
+    sim.get6("eta");
+    let later = sim.get("nu_dot[1]");
+    assert!(later < first, "damping grows with speed: {later} < {first}");
+}

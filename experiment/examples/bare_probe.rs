@@ -12,15 +12,23 @@ fn main() {
     let disturbance = Disturbance::paper();
     let mc = McsmcGains::default();
     let mut integrator = Integrator::new(Settings::default());
-    let mut x = PlantState::from_parts(&Vector6::new(-2.0, 8.0, -2.0, 0.0, 0.0, 0.0), &Vector6::zeros());
+    let mut x = PlantState::from_parts(
+        &Vector6::new(-2.0, 8.0, -2.0, 0.0, 0.0, 0.0),
+        &Vector6::zeros(),
+    );
     for k in 0..(stop / step).round() as u64 {
         let t = k as f64 * step;
         let r = paper(t);
         let tau_d = disturbance.at(t);
-        let m = Measurement { eta: x.eta(), nu: x.nu() };
+        let m = Measurement {
+            eta: x.eta(),
+            nu: x.nu(),
+        };
         let tau = mcsmc(&model, &mc, &m, &r).unwrap().tau;
         let total = tau + tau_d;
-        x = integrator.advance(|s: &PlantState| model.state_derivative(s, &total), &x, step).unwrap();
+        x = integrator
+            .advance(|s: &PlantState| model.state_derivative(s, &total), &x, step)
+            .unwrap();
     }
     println!("{}", x[0]);
 }

@@ -101,6 +101,7 @@ struct Snapshot<M: Model> {
     start_time: f64,
     stop_time: Option<f64>,
     outputs_current: bool,
+    on_demand_current: bool,
 }
 
 /// One FMU instance of model `M`.
@@ -115,6 +116,8 @@ pub struct Instance<M: Model> {
     stop_time: Option<f64>,
     /// Whether the outputs in `values` belong to the current state and inputs.
     outputs_current: bool,
+    /// The same for the outputs the model computes only when they are read.
+    on_demand_current: bool,
     last_step_status: Status,
     /// Reference lists that passed [`Instance::check_references`] recently: masters pass
     /// the same few lists every step, so a repeat costs one comparison.
@@ -135,6 +138,7 @@ struct CheckedReferences {
 struct Touches {
     parameter: bool,
     output: bool,
+    on_demand: bool,
 }
 
 fn error(message: impl Into<String>) -> FmiError {
@@ -152,6 +156,7 @@ impl<M: Model> Instance<M> {
             start_time: 0.0,
             stop_time: None,
             outputs_current: false,
+            on_demand_current: false,
             last_step_status: Status::Ok,
             checked: Default::default(),
             next_checked: 0,
@@ -201,7 +206,8 @@ impl<M: Model> Instance<M> {
                 return Err(self.reference_error(vr, base));
             }
             touches.parameter |= access.causality == Causality::Parameter;
-            touches.output |= access.causality == Causality::Output;
+            touches.output |= access.causality == Causality::Output && !access.on_demand;
+            touches.on_demand |= access.on_demand;
         }
         let slot = &mut self.checked[self.next_checked];
         slot.call = call;
@@ -259,6 +265,27 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    /// Brings the on-demand outputs up to date (after the others).
+    fn ensure_on_demand_outputs(&mut self) -> FmiResult<()> {
+        if self.on_demand_current {
+            return Ok(());
+        }
+        self.ensure_outputs()?;
+        let time = self.time;
+        let model = self.model.as_ref().expect("ensured with the outputs");
+        model
+            .evaluate_on_demand(&mut self.values, time)
+            .map_err(|why| error(format!("cannot evaluate outputs at t = {time}: {why}")))?;
+        self.on_demand_current = true;
+        Ok(())
+    }
+
+    /// Inputs, parameters or the state changed: every output must be evaluated again.
+    fn outputs_stale(&mut self) {
+        self.outputs_current = false;
+        self.on_demand_current = false;
+    }
+
     fn write<T: Copy>(
         &mut self,
         vrs: &[u32],
@@ -285,14 +312,18 @@ impl<M: Model> Instance<M> {
         if touches.parameter {
             self.model = None;
         }
-        self.outputs_current = false;
+        self.outputs_stale();
         Ok(Status::Ok)
     }
 
     fn read(&mut self, vrs: &[u32], base: BaseType) -> FmiResult<()> {
         self.require(READABLE, "fmi2Get*")?;
-        if self.check_references(vrs, base, false)?.output {
+        let touches = self.check_references(vrs, base, false)?;
+        if touches.output {
             self.ensure_outputs()?;
+        }
+        if touches.on_demand {
+            self.ensure_on_demand_outputs()?;
         }
         Ok(())
     }
@@ -306,6 +337,7 @@ impl<M: Model> Instance<M> {
             start_time: self.start_time,
             stop_time: self.stop_time,
             outputs_current: self.outputs_current,
+            on_demand_current: self.on_demand_current,
         }
     }
 }
@@ -440,7 +472,7 @@ impl<M: Model> Slave for Instance<M> {
         if touches.parameter {
             self.model = None;
         }
-        self.outputs_current = false;
+        self.outputs_stale();
         Ok(Status::Ok)
     }
 
@@ -513,7 +545,7 @@ impl<M: Model> Slave for Instance<M> {
         match model.step(values, t, h) {
             Ok(()) => {
                 self.time = t + h;
-                self.outputs_current = false;
+                self.outputs_stale();
                 self.last_step_status = Status::Ok;
                 Ok(Status::Ok)
             }
@@ -578,6 +610,7 @@ impl<M: Model> Slave for Instance<M> {
         self.start_time = s.start_time;
         self.stop_time = s.stop_time;
         self.outputs_current = s.outputs_current;
+        self.on_demand_current = s.on_demand_current;
         Ok(Status::Ok)
     }
 }

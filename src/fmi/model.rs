@@ -83,6 +83,12 @@ pub trait Model: Sized + Send + Clone + 'static {
     /// it writes nothing.
     fn evaluate(&self, values: &mut Values, time: f64) -> Result<(), String>;
 
+    /// Writes the outputs declared on demand ([`ModelInfo::on_demand`]), which
+    /// `evaluate` skips because they cost work that most reads do not need.
+    fn evaluate_on_demand(&self, _values: &mut Values, _time: f64) -> Result<(), String> {
+        Ok(())
+    }
+
     /// Advances the state from `time` to `time + h` with the inputs held.
     fn step(&mut self, values: &Values, time: f64, h: f64) -> Result<(), StepError>;
 }

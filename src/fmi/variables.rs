@@ -386,6 +386,8 @@ pub struct Access {
     pub base: BaseType,
     pub causality: Causality,
     pub tunable: bool,
+    /// An output the model computes only when it is read ([`ModelInfo::on_demand`]).
+    pub on_demand: bool,
 }
 
 impl Access {
@@ -399,6 +401,7 @@ impl Access {
             base,
             causality: v.causality,
             tunable: v.variability == Variability::Tunable,
+            on_demand: false,
         }
     }
 
@@ -448,6 +451,17 @@ impl ModelInfo {
         };
         info.guid = super::model_description::derive_guid(&info);
         info
+    }
+
+    /// Marks outputs that the model writes in `Model::evaluate_on_demand` rather than in
+    /// `Model::evaluate`. Not part of the model description.
+    pub fn on_demand(mut self, outputs: impl IntoIterator<Item = u32>) -> Self {
+        for vr in outputs {
+            let access = &mut self.access[vr as usize];
+            assert_eq!(access.causality, Causality::Output);
+            access.on_demand = true;
+        }
+        self
     }
 
     pub fn variable(&self, vr: u32) -> Option<&Variable> {

@@ -83,7 +83,9 @@ fn definition() -> &'static (ModelInfo, Ports) {
             "6-DOF ROV after Fossen (kinematics E1, kinetics E2-E6), BlueROV2 Heavy defaults",
             t.finish(),
             (0.0, 20.0, None, 0.1),
-        );
+        )
+        // ν̇ costs a right-hand-side evaluation that a master reading η and ν does not need.
+        .on_demand(nu_dot.vrs());
         let ports = Ports { tau, tau_d, eta, nu, nu_dot, vehicle, eta0, nu0, integrator, max_step, tolerance };
         (info, ports)
     })
@@ -142,11 +144,17 @@ impl Model for RovPlant {
 
     fn evaluate(&self, values: &mut Values, _time: f64) -> Result<(), String> {
         let p = ports();
-        let (eta, nu) = (self.state.eta(), self.state.nu());
+        values.set_vec6(p.eta, &self.state.eta());
+        values.set_vec6(p.nu, &self.state.nu());
+        Ok(())
+    }
+
+    fn evaluate_on_demand(&self, values: &mut Values, _time: f64) -> Result<(), String> {
+        let p = ports();
         let tau = values.vec6(p.tau) + values.vec6(p.tau_d);
-        let nu_dot = self.vehicle.acceleration(&eta, &nu, &tau);
-        values.set_vec6(p.eta, &eta);
-        values.set_vec6(p.nu, &nu);
+        let nu_dot = self
+            .vehicle
+            .acceleration(&self.state.eta(), &self.state.nu(), &tau);
         values.set_vec6(p.nu_dot, &nu_dot);
         Ok(())
     }
