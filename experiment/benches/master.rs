@@ -19,7 +19,7 @@ use rov_fmu::sources::trajectory::paper;
 
 const STEP: f64 = 0.00025;
 const STOP: f64 = 200.0;
-const SAMPLES: usize = 5;
+const SAMPLES: usize = 9;
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);

@@ -175,9 +175,10 @@ impl Model for RovPlant {
                 StepFailure::NonFinite => StepError::Discard("the state became non-finite".into()),
             })?;
         // A smooth right-hand side (φ = r = 0) can carry θ straight through ±90° without a
-        // stage landing on the singularity: a sign change of cos θ is the crossing.
+        // stage landing on the singularity: moving to another interval between two of the
+        // singular pitches (−π/2 + kπ) is the crossing.
         let (theta_start, theta_end) = (self.state[4], next[4]);
-        if theta_start.cos().signum() != theta_end.cos().signum() {
+        if pitch_branch(theta_start) != pitch_branch(theta_end) {
             return Err(StepError::Discard(format!(
                 "pitch θ crosses ±90° during the step ({theta_start:.6} -> {theta_end:.6} rad), where the Euler angles of E1 are singular"
             )));
@@ -186,4 +187,9 @@ impl Model for RovPlant {
         self.integrator = integrator;
         Ok(())
     }
+}
+
+/// k such that θ lies in [−π/2 + kπ, π/2 + kπ): which stretch between singular pitches.
+fn pitch_branch(theta: f64) -> f64 {
+    ((theta + std::f64::consts::FRAC_PI_2) / std::f64::consts::PI).floor()
 }
