@@ -6,11 +6,10 @@
 //! nothing unwinds into the master.
 
 use std::any::Any;
-use std::cell::Cell;
 use std::collections::BTreeSet;
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicPtr, Ordering};
 use std::sync::Mutex;
 
 use fmi_sys::fmi2 as sys;
@@ -29,41 +28,30 @@ struct SavedState {
     state: Box<dyn Any + Send>,
 }
 
-/// Addresses of live components and saved states. A pointer that is not here (freed,
-/// never ours, or garbage) is refused before it is dereferenced.
-static LIVE_COMPONENTS: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
+/// Instances live in a fixed table of slots: the `fmi2Component` a master holds is the
+/// address of a slot, which is static memory and so always safe to read. A pointer
+/// outside the table, or a slot that is empty (never used, or freed), is refused before
+/// anything is dereferenced; the check is a range test and one atomic load.
+pub const MAX_INSTANCES: usize = 4096;
+
+struct Slot(AtomicPtr<Component>);
+
+static SLOTS: [Slot; MAX_INSTANCES] =
+    [const { Slot(AtomicPtr::new(std::ptr::null_mut())) }; MAX_INSTANCES];
+
+/// The slot a component handle names, if it is one of ours.
+fn slot(c: sys::fmi2Component) -> Option<&'static Slot> {
+    let base = SLOTS.as_ptr() as usize;
+    let offset = (c as usize).checked_sub(base)?;
+    let size = std::mem::size_of::<Slot>();
+    if offset % size != 0 {
+        return None;
+    }
+    SLOTS.get(offset / size)
+}
+
+/// Addresses of saved FMU states; a pointer not here is refused before it is read.
 static LIVE_STATES: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
-
-/// Bumped by every fmi2FreeInstance: a thread's cache of checked pointers is only trusted
-/// while no instance has been freed since it was filled.
-static FREE_GENERATION: AtomicU64 = AtomicU64::new(0);
-
-thread_local! {
-    /// Components this thread found registered, with the free generation of that check.
-    /// A master steps a handful of instances in turn, so a few slots avoid the lock on
-    /// nearly every call.
-    static CHECKED: Cell<[(usize, u64); 8]> = const { Cell::new([(0, u64::MAX); 8]) };
-}
-
-/// Whether `c` is a live component of this library.
-fn is_live(c: sys::fmi2Component) -> bool {
-    let address = c as usize;
-    if address == 0 {
-        return false;
-    }
-    let generation = FREE_GENERATION.load(Ordering::Acquire);
-    let mut checked = CHECKED.get();
-    if checked.contains(&(address, generation)) {
-        return true;
-    }
-    if !registry(&LIVE_COMPONENTS).contains(&address) {
-        return false;
-    }
-    checked.rotate_right(1);
-    checked[0] = (address, generation);
-    CHECKED.set(checked);
-    true
-}
 
 fn registry(
     set: &'static Mutex<BTreeSet<usize>>,
@@ -92,13 +80,14 @@ fn with_instance(
     function: &str,
     f: impl FnOnce(&mut dyn Slave) -> FmiResult,
 ) -> sys::fmi2Status {
-    if !is_live(c) {
+    let component = slot(c).map_or(std::ptr::null_mut(), |s| s.0.load(Ordering::Acquire));
+    if component.is_null() {
         // No instance, so no logger to tell: the status is all the master gets.
         return status(Status::Error);
     }
-    // SAFETY: `c` is registered, so it is a live `Box<Component>` made by fmi2Instantiate,
-    // and the FMI threading rules give this call exclusive use of it.
-    let component = unsafe { &mut *(c as *mut Component) };
+    // SAFETY: a non-empty slot holds a live `Box<Component>` made by fmi2Instantiate, and
+    // the FMI threading rules give this call exclusive use of it.
+    let component = unsafe { &mut *component };
     let slave = component.slave.as_mut();
     match catch_unwind(AssertUnwindSafe(|| f(&mut *slave))) {
         Ok(Ok(s)) => status(s),
@@ -236,10 +225,27 @@ pub unsafe extern "C" fn fmi2Instantiate(
             ));
         };
         let component = Box::into_raw(Box::new(Component {
-            slave: (entry.create)(logger),
+            slave: (entry.create)(logger.clone()),
         }));
-        registry(&LIVE_COMPONENTS).insert(component as usize);
-        component as sys::fmi2Component
+        let free = SLOTS.iter().find(|s| {
+            s.0.compare_exchange(
+                std::ptr::null_mut(),
+                component,
+                Ordering::AcqRel,
+                Ordering::Acquire,
+            )
+            .is_ok()
+        });
+        match free {
+            Some(s) => s as *const Slot as sys::fmi2Component,
+            None => {
+                // SAFETY: just made by Box::into_raw and never shared.
+                drop(unsafe { Box::from_raw(component) });
+                refuse(format!(
+                    "this process already holds {MAX_INSTANCES} instances"
+                ))
+            }
+        }
     });
     result.unwrap_or(std::ptr::null_mut())
 }
@@ -248,11 +254,12 @@ pub unsafe extern "C" fn fmi2Instantiate(
 /// `c` must be null or a component from fmi2Instantiate; anything else is ignored.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: sys::fmi2Component) {
-    let removed = !c.is_null() && registry(&LIVE_COMPONENTS).remove(&(c as usize));
-    if removed {
-        FREE_GENERATION.fetch_add(1, Ordering::AcqRel);
-        // SAFETY: it was registered, so it came from Box::into_raw and is freed once.
-        let component = unsafe { Box::from_raw(c as *mut Component) };
+    let component = slot(c).map_or(std::ptr::null_mut(), |s| {
+        s.0.swap(std::ptr::null_mut(), Ordering::AcqRel)
+    });
+    if !component.is_null() {
+        // SAFETY: taken out of its slot, so it came from Box::into_raw and is freed once.
+        let component = unsafe { Box::from_raw(component) };
         let _ = catch_unwind(AssertUnwindSafe(move || drop(component)));
     }
 }
