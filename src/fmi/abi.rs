@@ -53,11 +53,11 @@ fn slot(c: sys::fmi2Component) -> Option<&'static Slot> {
 /// Addresses of saved FMU states; a pointer not here is refused before it is read.
 static LIVE_STATES: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
 
-fn registry(
-    set: &'static Mutex<BTreeSet<usize>>,
-) -> std::sync::MutexGuard<'static, BTreeSet<usize>> {
+fn live_states() -> std::sync::MutexGuard<'static, BTreeSet<usize>> {
     // A panic never happens while the lock is held, but do not let one poison the FMU.
-    set.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+    LIVE_STATES
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
 const fn status(s: Status) -> sys::fmi2Status {
@@ -476,7 +476,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
         let snapshot = s.get_fmu_state()?;
         // SAFETY: checked non-null; the master provides the storage.
         let existing = unsafe { *state };
-        let mut live = registry(&LIVE_STATES);
+        let mut live = live_states();
         if !existing.is_null() && live.contains(&(existing as usize)) {
             // The standard lets a master pass a previous state to be overwritten.
             unsafe { (*(existing as *mut SavedState)).state = snapshot };
@@ -497,7 +497,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(
     state: sys::fmi2FMUstate,
 ) -> sys::fmi2Status {
     with_instance(c, "fmi2SetFMUstate", |s| {
-        if state.is_null() || !registry(&LIVE_STATES).contains(&(state as usize)) {
+        if state.is_null() || !live_states().contains(&(state as usize)) {
             return Err(fail(
                 "FMUstate is not a state returned by fmi2GetFMUstate (or was freed)",
             ));
@@ -524,7 +524,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
         if saved.is_null() {
             return Ok(Status::Ok);
         }
-        if !registry(&LIVE_STATES).remove(&(saved as usize)) {
+        if !live_states().remove(&(saved as usize)) {
             return Err(fail(
                 "FMUstate is not a state returned by fmi2GetFMUstate (or was freed already)",
             ));
