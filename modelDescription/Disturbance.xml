@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Disturbance"
-  guid="{3e06c855-f4be-5f2b-a4ef-ef42129f7420}"
+  guid="{dd438f2c-dec0-5517-96e9-7adb3d8a6b28}"
   description="Sinusoidal disturbance per axis (the paper&apos;s eq. 20 by default), optionally with a seeded random part"
   generationTool="rov-fmu 0.1.0"
   variableNamingConvention="structured"
@@ -17,7 +17,7 @@
     canBeInstantiatedOnlyOncePerProcess="false"
     canNotUseMemoryManagementFunctions="true"
     canGetAndSetFMUstate="true"
-    canSerializeFMUstate="false"
+    canSerializeFMUstate="true"
     providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Lsm"
-  guid="{ca897033-5359-5b0e-a1a7-6183ebac763f}"
+  guid="{ddbee864-9c29-5a1d-9c53-b7051fbb4bd0}"
   description="Conventional sliding mode trajectory-tracking controller with saturation (SPEC E7)"
   generationTool="rov-fmu 0.1.0"
   variableNamingConvention="structured"
@@ -17,7 +17,7 @@
     canBeInstantiatedOnlyOncePerProcess="false"
     canNotUseMemoryManagementFunctions="true"
     canGetAndSetFMUstate="true"
-    canSerializeFMUstate="false"
+    canSerializeFMUstate="true"
     providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s">

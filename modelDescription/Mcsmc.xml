@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Mcsmc"
-  guid="{182fc015-cf97-5fef-b6e2-1955c253ba0f}"
+  guid="{5e47f1be-8d18-5401-a1ee-a9aee32b8c02}"
   description="Model-compensated sliding mode trajectory-tracking controller (SPEC E8)"
   generationTool="rov-fmu 0.1.0"
   variableNamingConvention="structured"
@@ -17,7 +17,7 @@
     canBeInstantiatedOnlyOncePerProcess="false"
     canNotUseMemoryManagementFunctions="true"
     canGetAndSetFMUstate="true"
-    canSerializeFMUstate="false"
+    canSerializeFMUstate="true"
     providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s">

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="RovPlant"
-  guid="{0a16dc5a-9e9c-51f3-a3c5-0aa202391138}"
+  guid="{4b0d9f15-99cb-5769-b440-a78cf5a201c1}"
   description="6-DOF ROV after Fossen (kinematics E1, kinetics E2-E6), BlueROV2 Heavy defaults"
   generationTool="rov-fmu 0.1.0"
   variableNamingConvention="structured"
@@ -17,7 +17,7 @@
     canBeInstantiatedOnlyOncePerProcess="false"
     canNotUseMemoryManagementFunctions="true"
     canGetAndSetFMUstate="true"
-    canSerializeFMUstate="false"
+    canSerializeFMUstate="true"
     providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">

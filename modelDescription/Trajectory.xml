@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Trajectory"
-  guid="{77a35236-60a2-5678-b27a-35cfa6ae3180}"
+  guid="{b2506c54-d69e-5a50-a0bf-9fd4ba9f8a30}"
   description="Reference trajectory with analytic derivatives: the paper&apos;s eq. 19 or a smooth helix"
   generationTool="rov-fmu 0.1.0"
   variableNamingConvention="structured"
@@ -17,7 +17,7 @@
     canBeInstantiatedOnlyOncePerProcess="false"
     canNotUseMemoryManagementFunctions="true"
     canGetAndSetFMUstate="true"
-    canSerializeFMUstate="false"
+    canSerializeFMUstate="true"
     providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">

@@ -494,7 +494,7 @@ fn logging_categories_and_unsupported_functions() {
             raw.lib
                 .fmi2SerializedFMUstateSize(raw.c, std::ptr::null_mut(), &mut size),
             ERROR,
-            "does not serialize",
+            "FMUstate is not a state returned",
         );
         raw.expect(
             raw.lib.fmi2SetRealInputDerivatives(raw.c, &0, 1, &1, &0.0),
@@ -600,4 +600,121 @@ fn instantiate_refuses_model_exchange_and_unknown_guid() {
     assert!(records
         .iter()
         .any(|(who, m)| who == "guid" && m.contains("matches none of this library's models")));
+}
+
+/// Get, serialize, deserialize, set, step: bit-identical to stepping from the original,
+/// for every FMU; truncated, corrupted or foreign bytes are refused.
+#[test]
+fn serialized_state_round_trip_for_every_fmu() {
+    let lib = library();
+    for entry in rov_fmu::models::catalogue() {
+        let info = (entry.info)();
+        let name = format!("serial-{}", info.model_name);
+        let cname = CString::new(name.as_str()).unwrap();
+        let guid = CString::new(info.guid.as_str()).unwrap();
+        let raw = Raw {
+            lib,
+            c: unsafe {
+                lib.fmi2Instantiate(
+                    cname.as_ptr(),
+                    sys::fmi2Type_fmi2CoSimulation,
+                    guid.as_ptr(),
+                    std::ptr::null(),
+                    CALLBACKS,
+                    0,
+                    0,
+                )
+            },
+            name,
+        };
+        assert!(!raw.c.is_null());
+        let reals: Vec<u32> = info
+            .variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.type_name() == "Real")
+            .map(|(i, _)| i as u32)
+            .collect();
+        let inputs: Vec<u32> = info
+            .variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == rov_fmu::fmi::variables::Causality::Input)
+            .map(|(i, _)| i as u32)
+            .collect();
+        unsafe {
+            assert_eq!(lib.fmi2SetupExperiment(raw.c, 0, 0.0, 0.0, 0, 0.0), OK);
+            assert_eq!(lib.fmi2EnterInitializationMode(raw.c), OK);
+            if let Some(vr) = info.by_name("eta0[1]") {
+                assert_eq!(lib.fmi2SetReal(raw.c, &vr, 1, &-2.0), OK);
+            }
+            assert_eq!(lib.fmi2ExitInitializationMode(raw.c), OK);
+            let drive: Vec<f64> = (0..inputs.len()).map(|i| 0.5 + 0.1 * i as f64).collect();
+            assert_eq!(
+                lib.fmi2SetReal(raw.c, inputs.as_ptr(), inputs.len(), drive.as_ptr()),
+                OK
+            );
+            assert_eq!(lib.fmi2DoStep(raw.c, 0.0, 0.1, 1), OK);
+
+            let mut saved: sys::fmi2FMUstate = std::ptr::null_mut();
+            assert_eq!(lib.fmi2GetFMUstate(raw.c, &mut saved), OK);
+            let mut size = 0usize;
+            assert_eq!(lib.fmi2SerializedFMUstateSize(raw.c, saved, &mut size), OK);
+            let mut bytes = vec![0 as sys::fmi2Byte; size];
+            assert_eq!(
+                lib.fmi2SerializeFMUstate(raw.c, saved, bytes.as_mut_ptr(), size),
+                OK
+            );
+
+            let run_on = |from: sys::fmi2FMUstate| {
+                assert_eq!(lib.fmi2SetFMUstate(raw.c, from), OK);
+                for k in 1..4 {
+                    assert_eq!(lib.fmi2DoStep(raw.c, k as f64 * 0.1, 0.1, 1), OK);
+                }
+                let mut out = vec![0.0; reals.len()];
+                assert_eq!(
+                    lib.fmi2GetReal(raw.c, reals.as_ptr(), reals.len(), out.as_mut_ptr()),
+                    OK
+                );
+                out.iter().map(|x| x.to_bits()).collect::<Vec<u64>>()
+            };
+            let original = run_on(saved);
+            let mut restored: sys::fmi2FMUstate = std::ptr::null_mut();
+            assert_eq!(
+                lib.fmi2DeSerializeFMUstate(raw.c, bytes.as_ptr(), size, &mut restored),
+                OK
+            );
+            assert_eq!(
+                run_on(restored),
+                original,
+                "{}: deserialized state steps bit-identically",
+                info.model_name
+            );
+
+            let mut refused: sys::fmi2FMUstate = std::ptr::null_mut();
+            for cut in [0, 7, 12, size / 2, size - 1] {
+                raw.expect(
+                    lib.fmi2DeSerializeFMUstate(raw.c, bytes.as_ptr(), cut, &mut refused),
+                    ERROR,
+                    "fmi2DeSerializeFMUstate",
+                );
+            }
+            let mut corrupted = bytes.clone();
+            corrupted[20] ^= 0x55; // inside the GUID
+            raw.expect(
+                lib.fmi2DeSerializeFMUstate(raw.c, corrupted.as_ptr(), size, &mut refused),
+                ERROR,
+                "GUID",
+            );
+            let mut small = vec![0 as sys::fmi2Byte; size - 1];
+            raw.expect(
+                lib.fmi2SerializeFMUstate(raw.c, saved, small.as_mut_ptr(), size - 1),
+                ERROR,
+                "the buffer has",
+            );
+            assert!(refused.is_null());
+            assert_eq!(lib.fmi2FreeFMUstate(raw.c, &mut saved), OK);
+            assert_eq!(lib.fmi2FreeFMUstate(raw.c, &mut restored), OK);
+        }
+    }
 }

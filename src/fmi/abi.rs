@@ -497,13 +497,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(
     state: sys::fmi2FMUstate,
 ) -> sys::fmi2Status {
     with_instance(c, "fmi2SetFMUstate", |s| {
-        if state.is_null() || !live_states().contains(&(state as usize)) {
-            return Err(fail(
-                "FMUstate is not a state returned by fmi2GetFMUstate (or was freed)",
-            ));
-        }
-        // SAFETY: registered, so a live SavedState.
-        let saved = unsafe { &*(state as *const SavedState) };
+        let saved = unsafe { saved_state(state)? };
         s.set_fmu_state(saved.state.as_ref())
     })
 }
@@ -540,36 +534,81 @@ fn unsupported(c: sys::fmi2Component, function: &str, why: &str) -> sys::fmi2Sta
     with_instance(c, function, |_| Err(fail(why.to_string())))
 }
 
-const NO_SERIALIZATION: &str =
-    "this FMU does not serialize its state (canSerializeFMUstate = false)";
-
-#[no_mangle]
-pub extern "C" fn fmi2SerializedFMUstateSize(
-    c: sys::fmi2Component,
-    _state: sys::fmi2FMUstate,
-    _size: *mut usize,
-) -> sys::fmi2Status {
-    unsupported(c, "fmi2SerializedFMUstateSize", NO_SERIALIZATION)
+/// The saved state behind a master's `fmi2FMUstate`, if it is one of ours.
+///
+/// # Safety
+/// Only dereferences `state` after finding it registered.
+unsafe fn saved_state<'a>(state: sys::fmi2FMUstate) -> FmiResult<&'a SavedState> {
+    if state.is_null() || !live_states().contains(&(state as usize)) {
+        return Err(fail(
+            "FMUstate is not a state returned by fmi2GetFMUstate or fmi2DeSerializeFMUstate (or was freed)",
+        ));
+    }
+    // SAFETY: registered, so a live SavedState.
+    Ok(unsafe { &*(state as *const SavedState) })
 }
 
+/// # Safety
+/// `size` must point at writable storage.
 #[no_mangle]
-pub extern "C" fn fmi2SerializeFMUstate(
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     c: sys::fmi2Component,
-    _state: sys::fmi2FMUstate,
-    _bytes: *mut sys::fmi2Byte,
-    _size: usize,
+    state: sys::fmi2FMUstate,
+    size: *mut usize,
 ) -> sys::fmi2Status {
-    unsupported(c, "fmi2SerializeFMUstate", NO_SERIALIZATION)
+    with_instance(c, "fmi2SerializedFMUstateSize", |s| {
+        if size.is_null() {
+            return Err(fail("size is a null pointer"));
+        }
+        let bytes = s.serialize_fmu_state(unsafe { saved_state(state)? }.state.as_ref())?;
+        unsafe { *size = bytes.len() };
+        Ok(Status::Ok)
+    })
 }
 
+/// # Safety
+/// `bytes` must point at `size` writable bytes.
 #[no_mangle]
-pub extern "C" fn fmi2DeSerializeFMUstate(
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
     c: sys::fmi2Component,
-    _bytes: *const sys::fmi2Byte,
-    _size: usize,
-    _state: *mut sys::fmi2FMUstate,
+    state: sys::fmi2FMUstate,
+    bytes: *mut sys::fmi2Byte,
+    size: usize,
 ) -> sys::fmi2Status {
-    unsupported(c, "fmi2DeSerializeFMUstate", NO_SERIALIZATION)
+    with_instance(c, "fmi2SerializeFMUstate", |s| {
+        let serialized = s.serialize_fmu_state(unsafe { saved_state(state)? }.state.as_ref())?;
+        if size < serialized.len() {
+            return Err(fail(format!(
+                "the buffer has {size} bytes, the state needs {} (see fmi2SerializedFMUstateSize)",
+                serialized.len()
+            )));
+        }
+        let out = unsafe { slice_mut(bytes as *mut u8, serialized.len(), "serializedState")? };
+        out.copy_from_slice(&serialized);
+        Ok(Status::Ok)
+    })
+}
+
+/// # Safety
+/// `bytes` must point at `size` readable bytes, `state` at storage for one state.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: sys::fmi2Component,
+    bytes: *const sys::fmi2Byte,
+    size: usize,
+    state: *mut sys::fmi2FMUstate,
+) -> sys::fmi2Status {
+    with_instance(c, "fmi2DeSerializeFMUstate", |s| {
+        if state.is_null() {
+            return Err(fail("FMUstate is a null pointer"));
+        }
+        let input = unsafe { slice(bytes as *const u8, size, "serializedState")? };
+        let restored = s.deserialize_fmu_state(input)?;
+        let saved = Box::into_raw(Box::new(SavedState { state: restored }));
+        live_states().insert(saved as usize);
+        unsafe { *state = saved as sys::fmi2FMUstate };
+        Ok(Status::Ok)
+    })
 }
 
 #[no_mangle]

@@ -6,6 +6,7 @@ use std::any::Any;
 
 use super::logger::{Category, Logger};
 use super::model::{Model, StepError, Values};
+use super::serialization::{self, SavedInstance};
 use super::variables::{BaseType, Causality, Kind, ModelInfo};
 use super::{FmiError, FmiResult, Status};
 
@@ -22,6 +23,16 @@ pub enum State {
 }
 
 use State::*;
+
+/// The byte code of each state in serialized FMU states: the position in this list.
+const STATE_CODES: [State; 6] = [
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+];
 
 const ANY_LIVE: &[State] = &[
     Instantiated,
@@ -78,6 +89,10 @@ pub trait Slave: Send {
     fn get_fmu_state(&self) -> FmiResult<Box<dyn Any + Send>>;
     fn set_fmu_state(&mut self, state: &(dyn Any + Send)) -> FmiResult;
     fn fmu_state_allowed(&self, function: &str) -> FmiResult;
+    /// The portable byte form of a state from `get_fmu_state` (see [`super::serialization`]).
+    fn serialize_fmu_state(&self, state: &(dyn Any + Send)) -> FmiResult<Vec<u8>>;
+    /// A state for `set_fmu_state` from bytes of `serialize_fmu_state`; refuses others.
+    fn deserialize_fmu_state(&self, bytes: &[u8]) -> FmiResult<Box<dyn Any + Send>>;
     /// Marks the instance unusable after an internal error.
     fn poison(&mut self);
     fn state(&self) -> State;
@@ -326,6 +341,16 @@ impl<M: Model> Instance<M> {
             self.ensure_on_demand_outputs()?;
         }
         Ok(())
+    }
+
+    /// A saved state of this model's type, or why it is not one.
+    fn own_snapshot(state: &(dyn Any + Send)) -> FmiResult<&Snapshot<M>> {
+        state.downcast_ref::<Snapshot<M>>().ok_or_else(|| {
+            error(format!(
+                "the FMU state was not taken from a {} instance",
+                M::info().model_name
+            ))
+        })
     }
 
     fn snapshot(&self) -> Snapshot<M> {
@@ -589,6 +614,57 @@ impl<M: Model> Slave for Instance<M> {
         Ok(Status::Ok)
     }
 
+    fn serialize_fmu_state(&self, state: &(dyn Any + Send)) -> FmiResult<Vec<u8>> {
+        self.require(ANY_LIVE, "fmi2SerializeFMUstate")?;
+        let s = Self::own_snapshot(state)?;
+        let saved = SavedInstance {
+            state: STATE_CODES
+                .iter()
+                .position(|c| *c == s.state)
+                .expect("every state has a code") as u8,
+            time: s.time,
+            start_time: s.start_time,
+            stop_time: s.stop_time,
+            values: s.values.as_slice().to_vec(),
+            model: s.model.as_ref().map(|m| m.save_state()),
+            outputs_current: s.outputs_current,
+            on_demand_current: s.on_demand_current,
+        };
+        Ok(serialization::to_bytes(&M::info().guid, &saved))
+    }
+
+    fn deserialize_fmu_state(&self, bytes: &[u8]) -> FmiResult<Box<dyn Any + Send>> {
+        self.require(ANY_LIVE, "fmi2DeSerializeFMUstate")?;
+        let info = M::info();
+        let refuse = |why: String| error(format!("fmi2DeSerializeFMUstate: {why}"));
+        let saved =
+            serialization::from_bytes(&info.guid, info.variables.len(), bytes).map_err(refuse)?;
+        let state = *STATE_CODES
+            .get(saved.state as usize)
+            .ok_or_else(|| refuse(format!("unknown state code {}", saved.state)))?;
+        let mut values = Values::start_values(info);
+        values.as_mut_slice().copy_from_slice(&saved.values);
+        let model = match &saved.model {
+            None => None,
+            Some(numbers) => {
+                let mut model = M::initialize(&values, saved.start_time)
+                    .map_err(|why| refuse(format!("the saved parameters are invalid: {why}")))?;
+                model.restore_state(numbers).map_err(refuse)?;
+                Some(model)
+            }
+        };
+        Ok(Box::new(Snapshot::<M> {
+            state,
+            values,
+            model,
+            time: saved.time,
+            start_time: saved.start_time,
+            stop_time: saved.stop_time,
+            outputs_current: saved.outputs_current,
+            on_demand_current: saved.on_demand_current,
+        }))
+    }
+
     fn get_fmu_state(&self) -> FmiResult<Box<dyn Any + Send>> {
         self.require(ANY_LIVE, "fmi2GetFMUstate")?;
         Ok(Box::new(self.snapshot()))
@@ -596,13 +672,7 @@ impl<M: Model> Slave for Instance<M> {
 
     fn set_fmu_state(&mut self, state: &(dyn Any + Send)) -> FmiResult {
         self.require(ANY_LIVE, "fmi2SetFMUstate")?;
-        let Some(s) = state.downcast_ref::<Snapshot<M>>() else {
-            return Err(error(format!(
-                "fmi2SetFMUstate: the state was not taken from a {} instance",
-                M::info().model_name
-            )));
-        };
-        let s = s.clone();
+        let s = Self::own_snapshot(state)?.clone();
         self.state = s.state;
         self.values = s.values;
         self.model = s.model;

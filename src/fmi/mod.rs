@@ -9,6 +9,7 @@ pub mod instance;
 pub mod logger;
 pub mod model;
 pub mod model_description;
+pub mod serialization;
 pub mod variables;
 
 pub use instance::{Instance, Slave};

@@ -89,6 +89,24 @@ pub trait Model: Sized + Send + Clone + 'static {
         Ok(())
     }
 
+    /// The state that `initialize` does not rebuild from the parameters, as numbers, for
+    /// serialized FMU states. Memoryless models have none.
+    fn save_state(&self) -> Vec<f64> {
+        Vec::new()
+    }
+
+    /// Puts back what `save_state` returned, into a model just made by `initialize`.
+    fn restore_state(&mut self, saved: &[f64]) -> Result<(), String> {
+        if saved.is_empty() {
+            Ok(())
+        } else {
+            Err(format!(
+                "this model keeps no state, the saved state has {} numbers",
+                saved.len()
+            ))
+        }
+    }
+
     /// Advances the state from `time` to `time + h` with the inputs held.
     fn step(&mut self, values: &Values, time: f64, h: f64) -> Result<(), StepError>;
 }

@@ -159,6 +159,33 @@ impl Model for RovPlant {
         Ok(())
     }
 
+    /// [η; ν], the integrator's proposed step and its evaluation count.
+    fn save_state(&self) -> Vec<f64> {
+        let mut saved: Vec<f64> = self.state.iter().copied().collect();
+        saved.push(self.integrator.proposed_step);
+        saved.push(self.integrator.rhs_evaluations as f64);
+        saved
+    }
+
+    fn restore_state(&mut self, saved: &[f64]) -> Result<(), String> {
+        let [x @ .., proposed_step, evaluations] = saved else {
+            return Err("the saved plant state is empty".into());
+        };
+        if x.len() != 12
+            || !saved.iter().all(|v| v.is_finite())
+            || *proposed_step < 0.0
+            || *evaluations < 0.0
+        {
+            return Err(format!("a plant state is 14 finite numbers, got {saved:?}"));
+        }
+        let state = PlantState::from_column_slice(x);
+        Jacobian::new(&state.eta()).map_err(|e| format!("saved attitude: {e}"))?;
+        self.state = state;
+        self.integrator.proposed_step = *proposed_step;
+        self.integrator.rhs_evaluations = *evaluations as u64;
+        Ok(())
+    }
+
     fn step(&mut self, values: &Values, _time: f64, h: f64) -> Result<(), StepError> {
         let p = ports();
         let tau = values.vec6(p.tau) + values.vec6(p.tau_d);
