@@ -1,6 +1,15 @@
 #!/usr/bin/env bash
 # Every test: Rust unit and integration tests (physics, C boundary, `fmi` crate import),
-# then the fmpy suite against the packaged FMUs.
+# a leak check of 1000 instantiate/step/free cycles per FMU (where valgrind exists), then
+# the fmpy suite against the packaged FMUs.
 source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
 cargo test --release --workspace
+if command -v valgrind >/dev/null 2>&1; then
+  cargo build --quiet --release --lib --example lifecycle
+  valgrind --quiet --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=1 \
+    target/release/examples/lifecycle target/release/librov_fmu.so 1000
+  echo "leak check: no definite or indirect leaks in 1000 cycles per FMU"
+else
+  echo "leak check skipped: valgrind not installed"
+fi
 python -m pytest -q tests/python
