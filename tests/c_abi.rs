@@ -5,151 +5,11 @@
 mod common;
 
 use std::ffi::{CStr, CString};
-use std::sync::{Mutex, Once};
 
+use common::raw::{library, Raw, CALLBACKS, DISCARD, ERROR, OK, RECORDS};
 use fmi_sys::fmi2 as sys;
 use rov_fmu::fmi::Model;
 use rov_fmu::models::RovPlant;
-
-const OK: sys::fmi2Status = sys::fmi2Status_fmi2OK;
-const DISCARD: sys::fmi2Status = sys::fmi2Status_fmi2Discard;
-const ERROR: sys::fmi2Status = sys::fmi2Status_fmi2Error;
-
-/// Log records routed from the FMU's logger callback: (instance name, message).
-static RECORDS: Mutex<Vec<(String, String)>> = Mutex::new(Vec::new());
-
-struct Capture;
-impl log::Log for Capture {
-    fn enabled(&self, _: &log::Metadata) -> bool {
-        true
-    }
-    fn log(&self, record: &log::Record) {
-        RECORDS
-            .lock()
-            .unwrap()
-            .push((record.target().to_string(), record.args().to_string()));
-    }
-    fn flush(&self) {}
-}
-
-fn library() -> &'static sys::Fmi2Binding {
-    static LIB: std::sync::OnceLock<sys::Fmi2Binding> = std::sync::OnceLock::new();
-    static LOGGER: Once = Once::new();
-    LOGGER.call_once(|| {
-        log::set_boxed_logger(Box::new(Capture)).unwrap();
-        log::set_max_level(log::LevelFilter::Trace);
-    });
-    LIB.get_or_init(|| {
-        common::fmu_dir();
-        let path =
-            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/release/librov_fmu.so");
-        unsafe { sys::Fmi2Binding::new(path) }.expect("load librov_fmu.so")
-    })
-}
-
-/// Callbacks with fmi-sys's printf-style logger, which forwards to the `log` crate.
-struct Callbacks(sys::fmi2CallbackFunctions);
-// The struct is read-only and its environment pointer is null.
-unsafe impl Sync for Callbacks {}
-static CALLBACK_FUNCTIONS: Callbacks = Callbacks(sys::fmi2CallbackFunctions {
-    logger: Some(sys::logger::callback_logger_handler),
-    allocateMemory: None,
-    freeMemory: None,
-    stepFinished: None,
-    componentEnvironment: std::ptr::null_mut(),
-});
-const CALLBACKS: &sys::fmi2CallbackFunctions = &CALLBACK_FUNCTIONS.0;
-
-/// One instance with a unique name, so that its log lines can be told apart.
-struct Raw {
-    lib: &'static sys::Fmi2Binding,
-    c: sys::fmi2Component,
-    name: String,
-}
-
-impl Raw {
-    fn new(name: &str) -> Self {
-        let lib = library();
-        let cname = CString::new(name).unwrap();
-        let guid = CString::new(RovPlant::info().guid.as_str()).unwrap();
-        let c = unsafe {
-            lib.fmi2Instantiate(
-                cname.as_ptr(),
-                sys::fmi2Type_fmi2CoSimulation,
-                guid.as_ptr(),
-                c"file:///tmp".as_ptr(),
-                CALLBACKS,
-                0,
-                0,
-            )
-        };
-        assert!(!c.is_null());
-        Self {
-            lib,
-            c,
-            name: name.into(),
-        }
-    }
-
-    fn initialized(name: &str) -> Self {
-        let raw = Self::new(name);
-        unsafe {
-            assert_eq!(raw.lib.fmi2SetupExperiment(raw.c, 0, 0.0, 0.0, 0, 0.0), OK);
-            assert_eq!(raw.lib.fmi2EnterInitializationMode(raw.c), OK);
-            assert_eq!(raw.lib.fmi2ExitInitializationMode(raw.c), OK);
-        }
-        raw
-    }
-
-    fn vr(name: &str) -> u32 {
-        RovPlant::info().by_name(name).unwrap()
-    }
-
-    fn get(&self, name: &str) -> f64 {
-        let mut v = [f64::NAN];
-        assert_eq!(
-            unsafe {
-                self.lib
-                    .fmi2GetReal(self.c, &Self::vr(name), 1, v.as_mut_ptr())
-            },
-            OK
-        );
-        v[0]
-    }
-
-    fn set(&self, name: &str, value: f64) -> sys::fmi2Status {
-        unsafe { self.lib.fmi2SetReal(self.c, &Self::vr(name), 1, &value) }
-    }
-
-    fn step(&self, t: f64, h: f64) -> sys::fmi2Status {
-        unsafe { self.lib.fmi2DoStep(self.c, t, h, 1) }
-    }
-
-    /// The log lines of this instance since the last call, emptied.
-    fn take_log(&self) -> Vec<String> {
-        let mut records = RECORDS.lock().unwrap();
-        let (mine, rest): (Vec<_>, Vec<_>) =
-            records.drain(..).partition(|(who, _)| *who == self.name);
-        *records = rest;
-        mine.into_iter().map(|(_, m)| m).collect()
-    }
-
-    /// Asserts one bad call: its status and a log line that mentions `reason`.
-    fn expect(&self, status: sys::fmi2Status, expected: sys::fmi2Status, reason: &str) {
-        assert_eq!(status, expected, "status for: {reason}");
-        let log = self.take_log();
-        assert!(
-            log.iter().any(|m| m.contains(reason)),
-            "no log line containing {reason:?} in {log:?}"
-        );
-    }
-}
-
-impl Drop for Raw {
-    fn drop(&mut self) {
-        unsafe { self.lib.fmi2FreeInstance(self.c) };
-    }
-}
 
 #[test]
 fn wrong_call_sequence_is_refused() {
@@ -200,7 +60,7 @@ fn wrong_call_sequence_is_refused() {
 fn unknown_and_wrong_type_references_are_refused() {
     let raw = Raw::initialized("references");
     let mut out = [1.5, 2.5];
-    let vrs = [Raw::vr("eta[1]"), 99_999];
+    let vrs = [raw.vr("eta[1]"), 99_999];
     raw.expect(
         unsafe {
             raw.lib
@@ -210,7 +70,7 @@ fn unknown_and_wrong_type_references_are_refused() {
         "unknown value reference 99999",
     );
     assert_eq!(out, [1.5, 2.5], "nothing written on error");
-    let tau = [Raw::vr("tau[1]"), 99_999];
+    let tau = [raw.vr("tau[1]"), 99_999];
     raw.expect(
         unsafe {
             raw.lib
@@ -224,7 +84,7 @@ fn unknown_and_wrong_type_references_are_refused() {
     raw.expect(
         unsafe {
             raw.lib
-                .fmi2GetInteger(raw.c, &Raw::vr("tau[1]"), 1, i.as_mut_ptr())
+                .fmi2GetInteger(raw.c, &raw.vr("tau[1]"), 1, i.as_mut_ptr())
         },
         ERROR,
         "is a Real, not a Integer",
@@ -232,7 +92,7 @@ fn unknown_and_wrong_type_references_are_refused() {
     raw.expect(
         unsafe {
             raw.lib
-                .fmi2GetBoolean(raw.c, &Raw::vr("integrator"), 1, i.as_mut_ptr())
+                .fmi2GetBoolean(raw.c, &raw.vr("integrator"), 1, i.as_mut_ptr())
         },
         ERROR,
         "is a Enumeration, not a Boolean",
@@ -258,7 +118,7 @@ fn unknown_and_wrong_type_references_are_refused() {
         unsafe {
             fresh
                 .lib
-                .fmi2SetInteger(fresh.c, &Raw::vr("integrator"), 1, &7)
+                .fmi2SetInteger(fresh.c, &fresh.vr("integrator"), 1, &7)
         },
         ERROR,
         "7 is not an item of IntegratorMethod",
@@ -487,7 +347,7 @@ fn logging_categories_and_unsupported_functions() {
         raw.expect(
             raw.lib.fmi2CancelStep(raw.c),
             ERROR,
-            "never a step to cancel",
+            "allowed only while a step is in progress",
         );
         let mut size = 0usize;
         raw.expect(
@@ -626,6 +486,7 @@ fn serialized_state_round_trip_for_every_fmu() {
                 )
             },
             name,
+            info,
         };
         assert!(!raw.c.is_null());
         let reals: Vec<u32> = info

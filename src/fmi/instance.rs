@@ -592,9 +592,15 @@ impl<M: Model> Slave for Instance<M> {
     }
 
     fn cancel_step(&mut self) -> FmiResult {
-        Err(error(
-            "fmi2CancelStep: this FMU steps synchronously, so there is never a step to cancel",
-        ))
+        // The standard allows fmi2CancelStep only while a step is in progress, i.e. after
+        // fmi2DoStep returned fmi2Pending, which a synchronous FMU never does: any call is
+        // a call-sequence error, refused without touching the instance.
+        Err(error(format!(
+            "fmi2CancelStep is allowed only while a step is in progress (after fmi2DoStep \
+             returned fmi2Pending); this FMU steps synchronously, so nothing is cancelled \
+             and the instance stays in state {:?}",
+            self.state
+        )))
     }
 
     fn status(&self, kind: StatusKind) -> FmiResult<StatusValue> {
@@ -681,6 +687,13 @@ impl<M: Model> Slave for Instance<M> {
         self.stop_time = s.stop_time;
         self.outputs_current = s.outputs_current;
         self.on_demand_current = s.on_demand_current;
+        // A saved state was taken between steps: the last step it reports is the one
+        // that ended in that state (a discarded one leaves the instance in StepFailed).
+        self.last_step_status = if self.state == StepFailed {
+            Status::Discard
+        } else {
+            Status::Ok
+        };
         Ok(Status::Ok)
     }
 }

@@ -3,6 +3,8 @@
 
 #![allow(dead_code)]
 
+pub mod raw;
+
 use rov_fmu::fmi::{Instance, Logger, Model, Slave, Status};
 
 pub struct Sim {

@@ -1,0 +1,172 @@
+//! The real shared library, loaded as a master loads it, with a logger callback that
+//! records every log line by instance name: the harness of the C-boundary tests.
+
+use std::ffi::CString;
+use std::sync::{Mutex, Once, OnceLock};
+
+use fmi_sys::fmi2 as sys;
+use rov_fmu::fmi::variables::ModelInfo;
+use rov_fmu::fmi::Model;
+use rov_fmu::models::RovPlant;
+
+pub const OK: sys::fmi2Status = sys::fmi2Status_fmi2OK;
+pub const WARNING: sys::fmi2Status = sys::fmi2Status_fmi2Warning;
+pub const DISCARD: sys::fmi2Status = sys::fmi2Status_fmi2Discard;
+pub const ERROR: sys::fmi2Status = sys::fmi2Status_fmi2Error;
+
+/// Log records routed from the FMU's logger callback: (instance name, message).
+pub static RECORDS: Mutex<Vec<(String, String)>> = Mutex::new(Vec::new());
+
+struct Capture;
+impl log::Log for Capture {
+    fn enabled(&self, _: &log::Metadata) -> bool {
+        true
+    }
+    fn log(&self, record: &log::Record) {
+        RECORDS
+            .lock()
+            .unwrap()
+            .push((record.target().to_string(), record.args().to_string()));
+    }
+    fn flush(&self) {}
+}
+
+/// target/release/librov_fmu.so, built by fmu-build on first use.
+pub fn library() -> &'static sys::Fmi2Binding {
+    static LIB: OnceLock<sys::Fmi2Binding> = OnceLock::new();
+    static LOGGER: Once = Once::new();
+    LOGGER.call_once(|| {
+        log::set_boxed_logger(Box::new(Capture)).unwrap();
+        log::set_max_level(log::LevelFilter::Trace);
+    });
+    LIB.get_or_init(|| {
+        super::fmu_dir();
+        let path =
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/release/librov_fmu.so");
+        unsafe { sys::Fmi2Binding::new(path) }.expect("load librov_fmu.so")
+    })
+}
+
+/// Callbacks with fmi-sys's printf-style logger, which forwards to the `log` crate.
+pub struct Callbacks(pub sys::fmi2CallbackFunctions);
+// The struct is read-only and its environment pointer is null.
+unsafe impl Sync for Callbacks {}
+pub static CALLBACK_FUNCTIONS: Callbacks = Callbacks(sys::fmi2CallbackFunctions {
+    logger: Some(sys::logger::callback_logger_handler),
+    allocateMemory: None,
+    freeMemory: None,
+    stepFinished: None,
+    componentEnvironment: std::ptr::null_mut(),
+});
+pub const CALLBACKS: &sys::fmi2CallbackFunctions = &CALLBACK_FUNCTIONS.0;
+
+/// The log lines of instance `name` since the last call, emptied.
+pub fn take_log(name: &str) -> Vec<String> {
+    let mut records = RECORDS.lock().unwrap();
+    let (mine, rest): (Vec<_>, Vec<_>) = records.drain(..).partition(|(who, _)| who == name);
+    *records = rest;
+    mine.into_iter().map(|(_, m)| m).collect()
+}
+
+/// One instance with a unique name, so that its log lines can be told apart.
+pub struct Raw {
+    pub lib: &'static sys::Fmi2Binding,
+    pub c: sys::fmi2Component,
+    pub name: String,
+    pub info: &'static ModelInfo,
+}
+
+impl Raw {
+    /// A co-simulation instance of the model described by `info`.
+    pub fn of(info: &'static ModelInfo, name: &str) -> Self {
+        let lib = library();
+        let cname = CString::new(name).unwrap();
+        let guid = CString::new(info.guid.as_str()).unwrap();
+        let c = unsafe {
+            lib.fmi2Instantiate(
+                cname.as_ptr(),
+                sys::fmi2Type_fmi2CoSimulation,
+                guid.as_ptr(),
+                c"file:///tmp".as_ptr(),
+                CALLBACKS,
+                0,
+                0,
+            )
+        };
+        assert!(!c.is_null(), "instantiate {}", info.model_name);
+        Self {
+            lib,
+            c,
+            name: name.into(),
+            info,
+        }
+    }
+
+    /// A RovPlant instance.
+    pub fn new(name: &str) -> Self {
+        Self::of(RovPlant::info(), name)
+    }
+
+    /// Set up, initialized, ready for fmi2DoStep at t = 0.
+    pub fn initialize(self) -> Self {
+        unsafe {
+            assert_eq!(
+                self.lib.fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0),
+                OK
+            );
+            assert_eq!(self.lib.fmi2EnterInitializationMode(self.c), OK);
+            assert_eq!(self.lib.fmi2ExitInitializationMode(self.c), OK);
+        }
+        self
+    }
+
+    /// An initialized RovPlant instance.
+    pub fn initialized(name: &str) -> Self {
+        Self::new(name).initialize()
+    }
+
+    pub fn vr(&self, name: &str) -> u32 {
+        self.info
+            .by_name(name)
+            .unwrap_or_else(|| panic!("{} has no {name}", self.info.model_name))
+    }
+
+    pub fn get(&self, name: &str) -> f64 {
+        let mut v = [f64::NAN];
+        let vr = self.vr(name);
+        assert_eq!(
+            unsafe { self.lib.fmi2GetReal(self.c, &vr, 1, v.as_mut_ptr()) },
+            OK
+        );
+        v[0]
+    }
+
+    pub fn set(&self, name: &str, value: f64) -> sys::fmi2Status {
+        unsafe { self.lib.fmi2SetReal(self.c, &self.vr(name), 1, &value) }
+    }
+
+    pub fn step(&self, t: f64, h: f64) -> sys::fmi2Status {
+        unsafe { self.lib.fmi2DoStep(self.c, t, h, 1) }
+    }
+
+    /// The log lines of this instance since the last call, emptied.
+    pub fn take_log(&self) -> Vec<String> {
+        take_log(&self.name)
+    }
+
+    /// Asserts one bad call: its status and a log line that mentions `reason`.
+    pub fn expect(&self, status: sys::fmi2Status, expected: sys::fmi2Status, reason: &str) {
+        assert_eq!(status, expected, "status for: {reason}");
+        let log = self.take_log();
+        assert!(
+            log.iter().any(|m| m.contains(reason)),
+            "no log line containing {reason:?} in {log:?}"
+        );
+    }
+}
+
+impl Drop for Raw {
+    fn drop(&mut self) {
+        unsafe { self.lib.fmi2FreeInstance(self.c) };
+    }
+}
