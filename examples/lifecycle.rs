@@ -79,6 +79,9 @@ fn main() -> Result<(), String> {
                 let mut state: sys::fmi2FMUstate = std::ptr::null_mut();
                 ok(lib.fmi2GetFMUstate(c, &mut state), "fmi2GetFMUstate")?;
                 ok(lib.fmi2FreeFMUstate(c, &mut state), "fmi2FreeFMUstate")?;
+                // A state the master never frees goes with its instance.
+                let mut kept: sys::fmi2FMUstate = std::ptr::null_mut();
+                ok(lib.fmi2GetFMUstate(c, &mut kept), "fmi2GetFMUstate")?;
                 // A refused call must not leak its error message either.
                 let _ = lib.fmi2DoStep(c, 5.0, 0.01, 1);
                 ok(lib.fmi2Terminate(c), "fmi2Terminate")?;

@@ -428,6 +428,34 @@ fn freed_and_foreign_instances_do_not_crash() {
 }
 
 #[test]
+fn freeing_an_instance_frees_its_fmu_states() {
+    let owner = Raw::initialized("state-owner");
+    let other = Raw::initialized("state-other");
+    let mut state: sys::fmi2FMUstate = std::ptr::null_mut();
+    unsafe {
+        assert_eq!(owner.lib.fmi2GetFMUstate(owner.c, &mut state), OK);
+        assert_eq!(
+            other.lib.fmi2SetFMUstate(other.c, state),
+            OK,
+            "same model: usable"
+        );
+    }
+    drop(owner);
+    unsafe {
+        other.expect(
+            other.lib.fmi2SetFMUstate(other.c, state),
+            ERROR,
+            "not a state returned by fmi2GetFMUstate",
+        );
+        other.expect(
+            other.lib.fmi2FreeFMUstate(other.c, &mut state),
+            ERROR,
+            "freed already",
+        );
+    }
+}
+
+#[test]
 fn instantiate_refuses_model_exchange_and_unknown_guid() {
     let lib = library();
     let guid = CString::new(RovPlant::info().guid.as_str()).unwrap();

@@ -6,7 +6,7 @@
 //! nothing unwinds into the master.
 
 use std::any::Any;
-use std::collections::BTreeSet;
+use std::collections::BTreeMap;
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicPtr, Ordering};
@@ -50,10 +50,12 @@ fn slot(c: sys::fmi2Component) -> Option<&'static Slot> {
     SLOTS.get(offset / size)
 }
 
-/// Addresses of saved FMU states; a pointer not here is refused before it is read.
-static LIVE_STATES: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
+/// Saved FMU states: address -> the instance (slot address) that made it. A pointer not
+/// here is refused before it is read; fmi2FreeInstance frees the states its instance
+/// made, as the standard asks of it ("frees all the allocated memory").
+static LIVE_STATES: Mutex<BTreeMap<usize, usize>> = Mutex::new(BTreeMap::new());
 
-fn live_states() -> std::sync::MutexGuard<'static, BTreeSet<usize>> {
+fn live_states() -> std::sync::MutexGuard<'static, BTreeMap<usize, usize>> {
     // A panic never happens while the lock is held, but do not let one poison the FMU.
     LIVE_STATES
         .lock()
@@ -251,7 +253,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
 }
 
 /// # Safety
-/// `c` must be null or a component from fmi2Instantiate; anything else is ignored.
+/// `c` must be null or a component from fmi2Instantiate; anything else is ignored. The
+/// FMU states the instance made are freed with it.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: sys::fmi2Component) {
     let component = slot(c).map_or(std::ptr::null_mut(), |s| {
@@ -260,7 +263,25 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: sys::fmi2Component) {
     if !component.is_null() {
         // SAFETY: taken out of its slot, so it came from Box::into_raw and is freed once.
         let component = unsafe { Box::from_raw(component) };
-        let _ = catch_unwind(AssertUnwindSafe(move || drop(component)));
+        let states: Vec<usize> = {
+            let mut live = live_states();
+            let mine: Vec<usize> = live
+                .iter()
+                .filter(|(_, owner)| **owner == c as usize)
+                .map(|(state, _)| *state)
+                .collect();
+            mine.iter().for_each(|state| {
+                live.remove(state);
+            });
+            mine
+        };
+        let _ = catch_unwind(AssertUnwindSafe(move || {
+            for state in states {
+                // SAFETY: registered and now unregistered: a live SavedState, freed once.
+                drop(unsafe { Box::from_raw(state as *mut SavedState) });
+            }
+            drop(component)
+        }));
     }
 }
 
@@ -477,12 +498,12 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
         // SAFETY: checked non-null; the master provides the storage.
         let existing = unsafe { *state };
         let mut live = live_states();
-        if !existing.is_null() && live.contains(&(existing as usize)) {
+        if !existing.is_null() && live.contains_key(&(existing as usize)) {
             // The standard lets a master pass a previous state to be overwritten.
             unsafe { (*(existing as *mut SavedState)).state = snapshot };
         } else {
             let saved = Box::into_raw(Box::new(SavedState { state: snapshot }));
-            live.insert(saved as usize);
+            live.insert(saved as usize, c as usize);
             unsafe { *state = saved as sys::fmi2FMUstate };
         }
         Ok(Status::Ok)
@@ -518,7 +539,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
         if saved.is_null() {
             return Ok(Status::Ok);
         }
-        if !live_states().remove(&(saved as usize)) {
+        if live_states().remove(&(saved as usize)).is_none() {
             return Err(fail(
                 "FMUstate is not a state returned by fmi2GetFMUstate (or was freed already)",
             ));
@@ -539,7 +560,7 @@ fn unsupported(c: sys::fmi2Component, function: &str, why: &str) -> sys::fmi2Sta
 /// # Safety
 /// Only dereferences `state` after finding it registered.
 unsafe fn saved_state<'a>(state: sys::fmi2FMUstate) -> FmiResult<&'a SavedState> {
-    if state.is_null() || !live_states().contains(&(state as usize)) {
+    if state.is_null() || !live_states().contains_key(&(state as usize)) {
         return Err(fail(
             "FMUstate is not a state returned by fmi2GetFMUstate or fmi2DeSerializeFMUstate (or was freed)",
         ));
@@ -605,7 +626,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         let input = unsafe { slice(bytes as *const u8, size, "serializedState")? };
         let restored = s.deserialize_fmu_state(input)?;
         let saved = Box::into_raw(Box::new(SavedState { state: restored }));
-        live_states().insert(saved as usize);
+        live_states().insert(saved as usize, c as usize);
         unsafe { *state = saved as sys::fmi2FMUstate };
         Ok(Status::Ok)
     })
