@@ -1,12 +1,13 @@
 //! The packaged RovPlant.fmu loaded and stepped through the `fmi` crate (the import
-//! side), compared with the same plant run in-process.
+//! side), compared with the same plant run in-process; all five FMUs stepped in threads.
 
 mod common;
 
 use common::{fmu_path, Sim};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
-use fmi::traits::FmiImport;
+use fmi::schema::fmi2::{Causality, ScalarVariableElement};
+use fmi::traits::{FmiImport, FmiStatus};
 use rov_fmu::models::RovPlant;
 
 fn vr(import: &Fmi2Import, name: &str) -> u32 {
@@ -92,29 +93,84 @@ fn several_instances_are_independent() {
     assert_eq!(xa[0], -xb[0], "mirror-image runs");
 }
 
+/// One run of instance `k` of an FMU: its own start time and inputs, a rollback through
+/// an FMU state in the middle (save, step ahead, restore, step again), and every Real
+/// variable at the end, as bits.
+fn run_instance(import: &Fmi2Import, k: usize) -> Vec<u64> {
+    let md = import.model_description();
+    let reals: Vec<u32> = md
+        .model_variables
+        .variables
+        .iter()
+        .filter(|v| matches!(v.elem, ScalarVariableElement::Real(_)))
+        .map(|v| v.value_reference)
+        .collect();
+    let inputs: Vec<u32> = md
+        .model_variables
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+        .map(|v| v.value_reference)
+        .collect();
+    let mut fmu = import
+        .instantiate_cs(&format!("thread-{k}"), false, false)
+        .unwrap();
+    let start = 0.37 * k as f64;
+    let h = 0.05;
+    fmu.setup_experiment(None, start, None).unwrap();
+    fmu.enter_initialization_mode().unwrap();
+    fmu.exit_initialization_mode().unwrap();
+    let drive: Vec<f64> = (0..inputs.len())
+        .map(|i| 0.5 + 0.1 * k as f64 + 0.01 * i as f64)
+        .collect();
+    fmu.set_real(&inputs, &drive).unwrap();
+    let mut t = start;
+    for _ in 0..40 {
+        fmu.do_step(t, h, true).unwrap();
+        t += h;
+    }
+    let saved = fmu.get_fmu_state().unwrap();
+    for j in 0..5 {
+        fmu.do_step(t + j as f64 * h, h, false).unwrap();
+    }
+    fmu.set_fmu_state(&saved).ok().unwrap();
+    for _ in 0..40 {
+        fmu.do_step(t, h, true).unwrap();
+        t += h;
+    }
+    let mut out = vec![0.0; reals.len()];
+    fmu.get_real(&reals, &mut out).unwrap();
+    out.iter().map(|x| x.to_bits()).collect()
+}
+
 #[test]
 fn instances_in_threads_match_sequential_runs() {
-    let path = fmu_path("RovPlant");
-    let run = |thrust: f64| {
-        let import: Fmi2Import = fmi::import::from_path(&path).unwrap();
-        let (tau1, x) = (vr(&import, "tau[1]"), vr(&import, "eta[1]"));
-        let mut fmu = import.instantiate_cs("t", false, false).unwrap();
-        fmu.setup_experiment(None, 0.0, None).unwrap();
-        fmu.enter_initialization_mode().unwrap();
-        fmu.exit_initialization_mode().unwrap();
-        fmu.set_real(&[tau1], &[thrust]).unwrap();
-        for k in 0..100 {
-            fmu.do_step(k as f64 * 0.1, 0.1, true).unwrap();
-        }
-        let mut out = [0.0];
-        fmu.get_real(&[x], &mut out).unwrap();
-        out[0]
-    };
-    let thrusts = [5.0, 10.0, 15.0, 20.0];
-    let sequential: Vec<f64> = thrusts.iter().map(|&f| run(f)).collect();
-    let threaded: Vec<f64> = std::thread::scope(|s| {
-        let handles: Vec<_> = thrusts.iter().map(|&f| s.spawn(move || run(f))).collect();
+    const MODELS: [&str; 5] = ["RovPlant", "Mcsmc", "Lsm", "Trajectory", "Disturbance"];
+    const PER_MODEL: usize = 4;
+    let imports: Vec<Fmi2Import> = MODELS
+        .iter()
+        .map(|m| fmi::import::from_path(fmu_path(m)).unwrap())
+        .collect();
+    let sequential: Vec<Vec<u64>> = imports
+        .iter()
+        .flat_map(|import| (0..PER_MODEL).map(move |k| run_instance(import, k)))
+        .collect();
+    // All 20 instances at once, one thread each, four per library.
+    let threaded: Vec<Vec<u64>> = std::thread::scope(|s| {
+        let handles: Vec<_> = imports
+            .iter()
+            .flat_map(|import| (0..PER_MODEL).map(move |k| (import, k)))
+            .map(|(import, k)| s.spawn(move || run_instance(import, k)))
+            .collect();
         handles.into_iter().map(|h| h.join().unwrap()).collect()
     });
-    assert_eq!(sequential, threaded);
+    for (i, (a, b)) in sequential.iter().zip(&threaded).enumerate() {
+        assert_eq!(a, b, "{} instance {}", MODELS[i / PER_MODEL], i % PER_MODEL);
+    }
+    let distinct: std::collections::BTreeSet<_> = sequential.iter().collect();
+    assert_eq!(
+        distinct.len(),
+        sequential.len(),
+        "every run differs from the others"
+    );
 }
