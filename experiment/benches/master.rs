@@ -7,15 +7,10 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use nalgebra::Vector6;
 use rov_experiment::{Controller, Scenario, System};
-use rov_fmu::control::lsm::{lsm, LsmGains};
-use rov_fmu::control::mcsmc::{mcsmc, McsmcGains};
-use rov_fmu::control::Measurement;
-use rov_fmu::physics::integrator::{Integrator, Settings};
-use rov_fmu::physics::{PlantState, StateParts, Vehicle, VehicleModel};
-use rov_fmu::sources::disturbance::Disturbance;
-use rov_fmu::sources::trajectory::paper;
+
+#[path = "common/bare.rs"]
+mod bare;
 
 const STEP: f64 = 0.00025;
 const STOP: f64 = 200.0;
@@ -24,37 +19,6 @@ const SAMPLES: usize = 9;
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
-}
-
-/// The same Gauss–Seidel loop with the laws called directly: no FMI, no copies.
-fn bare(controller: Controller) -> f64 {
-    let model = VehicleModel::new(&Vehicle::bluerov2_heavy()).unwrap();
-    let disturbance = Disturbance::paper();
-    let (mc, ls) = (McsmcGains::default(), LsmGains::default());
-    let mut integrator = Integrator::new(Settings::default());
-    let mut x = PlantState::from_parts(
-        &Vector6::new(-2.0, 8.0, -2.0, 0.0, 0.0, 0.0),
-        &Vector6::zeros(),
-    );
-    let steps = (STOP / STEP).round() as u64;
-    for k in 0..steps {
-        let t = k as f64 * STEP;
-        let r = paper(t);
-        let tau_d = disturbance.at(t);
-        let m = Measurement {
-            eta: x.eta(),
-            nu: x.nu(),
-        };
-        let tau = match controller {
-            Controller::Mcsmc => mcsmc(&model, &mc, &m, &r).unwrap().tau,
-            Controller::Lsm => lsm(&model, &ls, &m, &r, &Vector6::zeros()).unwrap().tau,
-        };
-        let total = tau + tau_d;
-        x = integrator
-            .advance(|s: &PlantState| model.state_derivative(s, &total), &x, STEP)
-            .unwrap();
-    }
-    x[0]
 }
 
 fn main() {
@@ -94,7 +58,7 @@ fn main() {
             through.push(result.wall_seconds);
             calls = result.fmu_calls;
             let started = Instant::now();
-            std::hint::black_box(bare(controller));
+            std::hint::black_box(bare::run(controller, STEP, STOP));
             direct.push(started.elapsed().as_secs_f64());
         }
         let (fmu, bare) = (median(through), median(direct));
