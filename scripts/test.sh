@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# Every test: Rust unit and integration tests (physics, C boundary, `fmi` crate import),
-# a leak check of 1000 instantiate/step/free cycles per FMU (where valgrind exists), then
-# the fmpy suite against the packaged FMUs.
+# Every test: Rust unit and integration tests (physics, C boundary and its adversarial
+# battery, `fmi` crate import, threads), a leak check of 1000 instantiate/step/free cycles
+# per FMU (where valgrind exists), then the Python suite against the packaged FMUs (fmpy,
+# and libcosim as a second master).
 source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
-cargo test --release --workspace
+cargo test --release --workspace -- --skip adversarial_battery
+# The C-boundary battery prints its counts.
+cargo test --release --test adversarial -- --nocapture
 if command -v valgrind >/dev/null 2>&1; then
   cargo build --quiet --release --lib --example lifecycle
   valgrind --quiet --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=1 \
