@@ -14,7 +14,7 @@ mod bare;
 
 const STEP: f64 = 0.00025;
 const STOP: f64 = 200.0;
-const SAMPLES: usize = 9;
+const SAMPLES: usize = 11;
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
@@ -41,8 +41,8 @@ fn main() {
     let fmus = root.join("target/fmu");
     let steps = (STOP / STEP).round();
     println!();
-    println!("| controller | 200 s through FMUs (s) | bare laws (s) | per step FMU / bare (us) | per FMU call (ns) | FMI layer adds |");
-    println!("|---|---|---|---|---|---|");
+    println!("| controller | 200 s through FMUs (s) | bare laws (s) | per step FMU / bare (us) | per FMU call (ns) | FMI layer adds (ratio of medians) | FMI layer adds (median of paired ratios) |");
+    println!("|---|---|---|---|---|---|---|");
     for controller in [Controller::Mcsmc, Controller::Lsm] {
         let mut through = Vec::new();
         let mut direct = Vec::new();
@@ -61,14 +61,18 @@ fn main() {
             std::hint::black_box(bare::run(controller, STEP, STOP));
             direct.push(started.elapsed().as_secs_f64());
         }
-        let (fmu, bare) = (median(through), median(direct));
+        // Each FMU run is paired with the bare run right after it, so a slow phase of a
+        // shared machine hits both; the median of the pair ratios is the robust figure.
+        let ratios: Vec<f64> = through.iter().zip(&direct).map(|(f, b)| f / b).collect();
+        let (fmu, bare, ratio) = (median(through), median(direct), median(ratios));
         println!(
-            "| {:?} | {fmu:.3} | {bare:.3} | {:.2} / {:.2} | {:.0} | {:+.0} % |",
+            "| {:?} | {fmu:.3} | {bare:.3} | {:.2} / {:.2} | {:.0} | {:+.0} % | {:+.0} % |",
             controller,
             fmu / steps * 1e6,
             bare / steps * 1e6,
             fmu / calls as f64 * 1e9,
-            (fmu / bare - 1.0) * 100.0
+            (fmu / bare - 1.0) * 100.0,
+            (ratio - 1.0) * 100.0
         );
     }
     println!();
