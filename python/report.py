@@ -22,6 +22,7 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import fmpy_master  # noqa: E402
+import libcosim_master  # noqa: E402
 import ssp  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -121,7 +122,7 @@ def figures(out, runs):
 
 
 def cross_checks(fmus, out):
-    """fmpy master against the Rust master on 0-20 s, and the SSP in fmpy on 0-1 s."""
+    """fmpy master against the Rust master on 0-20 s, and the SSP in fmpy and libcosim on 0-1 s."""
     checks = []
     for controller in ("mcsmc", "lsm"):
         rust = rust_run(fmus, out, f"window_{controller}", controller, STEP, None, [], stop=20.0)
@@ -144,6 +145,13 @@ def cross_checks(fmus, out):
     diff = max(abs(final[n] - rust[n][-1]) for n in final)
     checks.append(("SSP Experiment-Mcsmc.ssp in fmpy (Jacobi) vs Rust master (Gauss-Seidel), h = 0.1 ms, t = 1 s",
                    f"max abs position difference = {diff:.3g} m", f"fmpy SSP {wall:.1f} s"))
+    # A second, independent master: libcosim runs the same SSP (its own Jacobi loop).
+    started = time.perf_counter()
+    cosim = libcosim_master.simulate_ssp(path, stop_time=1.0, step_size=0.0001)
+    wall = time.perf_counter() - started
+    diff = max(abs(cosim[f"Plant.eta[{i + 1}]"][-1] - rust[n][-1]) for i, n in enumerate(["x", "y", "z"]))
+    checks.append(("SSP Experiment-Mcsmc.ssp in libcosim (Jacobi) vs Rust master (Gauss-Seidel), h = 0.1 ms, t = 1 s",
+                   f"max abs position difference = {diff:.3g} m", f"libcosim {wall:.1f} s"))
     return checks
 
 
