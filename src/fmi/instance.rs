@@ -485,7 +485,10 @@ impl<M: Model> Slave for Instance<M> {
         let touches = self.check_references(vrs, BaseType::Real, true)?;
         // A branch-free pass (it vectorises) decides; the search runs only on failure.
         if !values.iter().fold(true, |ok, x| ok & x.is_finite()) {
-            let i = values.iter().position(|x| !x.is_finite()).expect("one is not finite");
+            let i = values
+                .iter()
+                .position(|x| !x.is_finite())
+                .expect("one is not finite");
             let name = &M::info().variables[vrs[i] as usize].name;
             return Err(error(format!(
                 "{name} (value reference {}): value must be finite, got {}",
