@@ -360,6 +360,26 @@ impl<'a> Ctx<'a> {
         }
     }
 
+    /// fmi2DeSerializeFMUstate of the bytes taken in this phase after `damage`; a state it
+    /// should not have made is freed again.
+    fn deserialize_damaged(&self, damage: impl FnOnce(&mut Vec<sys::fmi2Byte>)) -> sys::fmi2Status {
+        let mut bytes = self.bytes.clone();
+        damage(&mut bytes);
+        let mut state = std::ptr::null_mut();
+        let status = unsafe {
+            self.raw.lib.fmi2DeSerializeFMUstate(
+                self.raw.c,
+                bytes.as_ptr(),
+                bytes.len(),
+                &mut state,
+            )
+        };
+        if !state.is_null() {
+            unsafe { self.raw.lib.fmi2FreeFMUstate(self.raw.c, &mut state) };
+        }
+        status
+    }
+
     /// After any call: the state machine answers the next valid call of `phase`.
     fn next_valid_call_works(&self, phase: Phase) -> bool {
         let lib = self.raw.lib;
@@ -1123,97 +1143,44 @@ fn bad_calls() -> Vec<Bad> {
             "fmi2DeSerializeFMUstate",
             ERROR,
             ALL,
-            |x| {
-                let mut state = std::ptr::null_mut();
-                Some(
-                    x.raw
-                        .lib
-                        .fmi2DeSerializeFMUstate(x.raw.c, x.bytes.as_ptr(), 0, &mut state),
-                )
-            }
+            |x| Some(x.deserialize_damaged(Vec::clear))
         ),
         bad!(
             "DeSerializeFMUstate: truncated by one byte",
             "fmi2DeSerializeFMUstate",
             ERROR,
             ALL,
-            |x| {
-                let mut state = std::ptr::null_mut();
-                Some(x.raw.lib.fmi2DeSerializeFMUstate(
-                    x.raw.c,
-                    x.bytes.as_ptr(),
-                    x.bytes.len() - 1,
-                    &mut state,
-                ))
-            }
+            |x| Some(x.deserialize_damaged(|b| {
+                b.pop();
+            }))
         ),
         bad!(
             "DeSerializeFMUstate: one extra byte",
             "fmi2DeSerializeFMUstate",
             ERROR,
             ALL,
-            |x| {
-                let mut longer = x.bytes.clone();
-                longer.push(0);
-                let mut state = std::ptr::null_mut();
-                Some(x.raw.lib.fmi2DeSerializeFMUstate(
-                    x.raw.c,
-                    longer.as_ptr(),
-                    longer.len(),
-                    &mut state,
-                ))
-            }
+            |x| Some(x.deserialize_damaged(|b| b.push(0)))
         ),
         bad!(
             "DeSerializeFMUstate: wrong magic",
             "fmi2DeSerializeFMUstate",
             ERROR,
             ALL,
-            |x| {
-                let mut bytes = x.bytes.clone();
-                bytes[0] ^= 0x20;
-                let mut state = std::ptr::null_mut();
-                Some(x.raw.lib.fmi2DeSerializeFMUstate(
-                    x.raw.c,
-                    bytes.as_ptr(),
-                    bytes.len(),
-                    &mut state,
-                ))
-            }
+            |x| Some(x.deserialize_damaged(|b| b[0] ^= 0x20))
         ),
         bad!(
             "DeSerializeFMUstate: newer format version",
             "fmi2DeSerializeFMUstate",
             ERROR,
             ALL,
-            |x| {
-                let mut bytes = x.bytes.clone();
-                bytes[8] = bytes[8].wrapping_add(1);
-                let mut state = std::ptr::null_mut();
-                Some(x.raw.lib.fmi2DeSerializeFMUstate(
-                    x.raw.c,
-                    bytes.as_ptr(),
-                    bytes.len(),
-                    &mut state,
-                ))
-            }
+            |x| Some(x.deserialize_damaged(|b| b[8] = b[8].wrapping_add(1)))
         ),
         bad!(
             "DeSerializeFMUstate: corrupted GUID",
             "fmi2DeSerializeFMUstate",
             ERROR,
             ALL,
-            |x| {
-                let mut bytes = x.bytes.clone();
-                bytes[20] ^= 0x55;
-                let mut state = std::ptr::null_mut();
-                Some(x.raw.lib.fmi2DeSerializeFMUstate(
-                    x.raw.c,
-                    bytes.as_ptr(),
-                    bytes.len(),
-                    &mut state,
-                ))
-            }
+            |x| Some(x.deserialize_damaged(|b| b[20] ^= 0x55))
         ),
         bad!(
             "DeSerializeFMUstate: state of another model",
