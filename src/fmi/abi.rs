@@ -518,8 +518,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(
     state: sys::fmi2FMUstate,
 ) -> sys::fmi2Status {
     with_instance(c, "fmi2SetFMUstate", |s| {
-        let saved = unsafe { saved_state(state)? };
-        s.set_fmu_state(saved.state.as_ref())
+        with_saved_state(state, |saved| s.set_fmu_state(saved.state.as_ref()))
     })
 }
 
@@ -555,18 +554,21 @@ fn unsupported(c: sys::fmi2Component, function: &str, why: &str) -> sys::fmi2Sta
     with_instance(c, function, |_| Err(fail(why.to_string())))
 }
 
-/// The saved state behind a master's `fmi2FMUstate`, if it is one of ours.
-///
-/// # Safety
-/// Only dereferences `state` after finding it registered.
-unsafe fn saved_state<'a>(state: sys::fmi2FMUstate) -> FmiResult<&'a SavedState> {
-    if state.is_null() || !live_states().contains_key(&(state as usize)) {
+/// Runs `f` on the saved state behind a master's `fmi2FMUstate`, if it is one of ours.
+/// The registry stays locked meanwhile, so that no other thread frees the state (with
+/// fmi2FreeFMUstate, or with the instance that made it) while it is read.
+fn with_saved_state<T>(
+    state: sys::fmi2FMUstate,
+    f: impl FnOnce(&SavedState) -> FmiResult<T>,
+) -> FmiResult<T> {
+    let live = live_states();
+    if state.is_null() || !live.contains_key(&(state as usize)) {
         return Err(fail(
             "FMUstate is not a state returned by fmi2GetFMUstate or fmi2DeSerializeFMUstate (or was freed)",
         ));
     }
-    // SAFETY: registered, so a live SavedState.
-    Ok(unsafe { &*(state as *const SavedState) })
+    // SAFETY: registered, so a live SavedState, and it stays so while `live` is held.
+    f(unsafe { &*(state as *const SavedState) })
 }
 
 /// # Safety
@@ -581,7 +583,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
         if size.is_null() {
             return Err(fail("size is a null pointer"));
         }
-        let bytes = s.serialize_fmu_state(unsafe { saved_state(state)? }.state.as_ref())?;
+        let bytes = with_saved_state(state, |saved| s.serialize_fmu_state(saved.state.as_ref()))?;
         unsafe { *size = bytes.len() };
         Ok(Status::Ok)
     })
@@ -597,7 +599,8 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     size: usize,
 ) -> sys::fmi2Status {
     with_instance(c, "fmi2SerializeFMUstate", |s| {
-        let serialized = s.serialize_fmu_state(unsafe { saved_state(state)? }.state.as_ref())?;
+        let serialized =
+            with_saved_state(state, |saved| s.serialize_fmu_state(saved.state.as_ref()))?;
         if size < serialized.len() {
             return Err(fail(format!(
                 "the buffer has {size} bytes, the state needs {} (see fmi2SerializedFMUstateSize)",
