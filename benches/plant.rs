@@ -16,7 +16,7 @@ use nalgebra::Vector6;
 use rov_fmu::fmi::{Instance, Logger, Model, Slave};
 use rov_fmu::models::RovPlant;
 use rov_fmu::physics::{PlantState, StateParts, Vehicle, VehicleModel};
-use timing::median_ns;
+use timing::{median_ns, paired_ns};
 
 /// Counts heap allocations of this process (the in-process model, not the loaded .so).
 struct Counting;
@@ -111,11 +111,19 @@ fn main() {
     let mut states = [0.0; 12];
     states.copy_from_slice(x.as_slice());
     let mut derivatives = [0.0; 12];
-    let derivatives_ns = median_ns(31, 20_000, || unsafe {
-        states[0] += 1e-9; // a new state every call, as a solver gives
-        assert_eq!(lib.fmi2SetContinuousStates(me, states.as_ptr(), 12), 0);
-        assert_eq!(lib.fmi2GetDerivatives(me, derivatives.as_mut_ptr(), 12), 0);
-    });
+    let rhs = || {
+        black_box(model.state_derivative(black_box(&x), black_box(&tau)).unwrap());
+    };
+    let (rhs_me_ns, derivatives_ns, derivatives_ratio) = paired_ns(
+        31,
+        (20_000, rhs),
+        (20_000, || unsafe {
+            // A new state every call, as a solver gives: every component moves.
+            states.iter_mut().for_each(|x| *x += 1e-9);
+            assert_eq!(lib.fmi2SetContinuousStates(me, states.as_ptr(), 12), 0);
+            assert_eq!(lib.fmi2GetDerivatives(me, derivatives.as_mut_ptr(), 12), 0);
+        }),
+    );
     let name = |n: &str| RovPlant::info().by_name(n).unwrap();
     let refs = |ports: [&str; 2]| -> Vec<u32> {
         ports.iter().flat_map(|p| (1..=6).map(move |i| format!("{p}[{i}]"))).map(|n| name(&n)).collect()
@@ -123,26 +131,30 @@ fn main() {
     let (state_vrs, derivative_vrs) = (refs(["eta", "nu"]), refs(["eta_dot", "nu_dot"]));
     let knowns: Vec<u32> = state_vrs.iter().chain(&tau_vrs).copied().collect();
     let mut column = [0.0; 12];
-    let jacobian_ns = median_ns(31, 2_000, || {
-        // A new point every time, as a master linearising along a trajectory asks.
-        states[0] += 1e-9;
-        assert_eq!(unsafe { lib.fmi2SetContinuousStates(me, states.as_ptr(), 12) }, 0);
-        for known in &knowns {
-            let status = unsafe {
-                lib.fmi2GetDirectionalDerivative(
-                    me,
-                    derivative_vrs.as_ptr(),
-                    12,
-                    known,
-                    1,
-                    &1.0,
-                    column.as_mut_ptr(),
-                )
-            };
-            assert_eq!(status, 0);
-            black_box(&column);
-        }
-    });
+    let (rhs_jacobian_ns, jacobian_ns, jacobian_ratio) = paired_ns(
+        31,
+        (20_000, rhs),
+        (2_000, || {
+            // A new point every time, as a master linearising along a trajectory asks.
+            states.iter_mut().for_each(|x| *x += 1e-9);
+            assert_eq!(unsafe { lib.fmi2SetContinuousStates(me, states.as_ptr(), 12) }, 0);
+            for known in &knowns {
+                let status = unsafe {
+                    lib.fmi2GetDirectionalDerivative(
+                        me,
+                        derivative_vrs.as_ptr(),
+                        12,
+                        known,
+                        1,
+                        &1.0,
+                        column.as_mut_ptr(),
+                    )
+                };
+                assert_eq!(status, 0);
+                black_box(&column);
+            }
+        }),
+    );
     unsafe { lib.fmi2FreeInstance(me) };
 
     let ratio = step_ns / (evaluations * rhs_ns);
@@ -155,9 +167,11 @@ fn main() {
     println!("| doStep cost / (evaluations x right-hand side)     | {ratio:>10.2} |");
     println!("| heap allocations per set + doStep + get           | {allocations:>10.1} |");
     println!("| ME: fmi2SetContinuousStates + fmi2GetDerivatives  | {derivatives_ns:>7.1} ns |");
-    println!("|   ... / right-hand side                           | {:>10.2} |", derivatives_ns / rhs_ns);
+    println!("|   right-hand side, alternating with it            | {rhs_me_ns:>7.1} ns |");
+    println!("|   ratio (median of the 31 paired ratios)          | {derivatives_ratio:>10.2} |");
     println!("| new state + 12 x 18 Jacobian, 18 directional der. | {:>7.2} us |", jacobian_ns / 1000.0);
-    println!("|   ... / right-hand side                           | {:>10.1} |", jacobian_ns / rhs_ns);
+    println!("|   right-hand side, alternating with it            | {rhs_jacobian_ns:>7.1} ns |");
+    println!("|   ratio (median of the 31 paired ratios)          | {jacobian_ratio:>10.1} |");
     println!();
     println!(
         "targets: doStep ratio <= 3, no allocation per step; derivatives <= 1.5 x and the Jacobian <= 20 x \

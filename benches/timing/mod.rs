@@ -19,3 +19,36 @@ pub fn median_ns(samples: usize, calls: usize, mut f: impl FnMut()) -> f64 {
     times.sort_by(f64::total_cmp);
     times[samples / 2]
 }
+
+/// Two measurements side by side: `samples` alternating rounds of `calls_a` calls of `a`
+/// and `calls_b` calls of `b`, after one warm-up round of each. Returns the median time
+/// per call of each and the median of the per-round ratios b / a, which a load that comes
+/// and goes during the run shifts far less than the ratio of two separate medians.
+#[allow(dead_code)] // not every bench compares two measurements
+pub fn paired_ns(
+    samples: usize,
+    (calls_a, mut a): (usize, impl FnMut()),
+    (calls_b, mut b): (usize, impl FnMut()),
+) -> (f64, f64, f64) {
+    let round = |calls: usize, f: &mut dyn FnMut()| {
+        let start = Instant::now();
+        for _ in 0..calls {
+            f();
+        }
+        start.elapsed().as_nanos() as f64 / calls as f64
+    };
+    round(calls_a, &mut a);
+    round(calls_b, &mut b);
+    let (mut ta, mut tb, mut ratio) = (Vec::new(), Vec::new(), Vec::new());
+    for _ in 0..samples {
+        let (x, y) = (round(calls_a, &mut a), round(calls_b, &mut b));
+        ta.push(x);
+        tb.push(y);
+        ratio.push(y / x);
+    }
+    let median = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    (median(ta), median(tb), median(ratio))
+}

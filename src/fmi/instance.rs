@@ -5,6 +5,7 @@
 
 use std::any::Any;
 
+use super::jacobian::Jacobian;
 use super::logger::{Category, Logger};
 use super::model::{definition, Definition, EventUpdate, Model, Values};
 use super::serialization::{self, SavedInstance};
@@ -192,6 +193,10 @@ pub struct Instance<M: Model> {
     next_checked: usize,
     /// Seed and result stores of fmi2GetDirectionalDerivative, one slot per variable.
     scratch: (Values, Values),
+    /// The model's Jacobian ([`Model::jacobian`]), allocated on first use, and whether it
+    /// belongs to the current state, inputs and time.
+    jacobian: Vec<f64>,
+    jacobian_current: bool,
 }
 
 /// A reference list that passed the checks for one kind of call, and what it touches.
@@ -240,6 +245,8 @@ impl<M: Model> Instance<M> {
             checked: Default::default(),
             next_checked: 0,
             scratch: (Values::zeros(def.info.variables.len()), Values::zeros(def.info.variables.len())),
+            jacobian: Vec::new(),
+            jacobian_current: false,
         }
     }
 
@@ -370,14 +377,15 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// Brings the on-demand outputs up to date (after the others).
+    /// Brings the on-demand outputs up to date. They come from the state and inputs, not
+    /// from the other outputs, so a solver reading the derivatives pays for nothing else.
     fn ensure_on_demand_outputs(&mut self) -> FmiResult<()> {
         if self.on_demand_current {
             return Ok(());
         }
-        self.ensure_outputs()?;
+        self.ensure_model()?;
         let (def, time) = (self.def, self.time);
-        let model = self.model.as_ref().expect("ensured with the outputs");
+        let model = self.model.as_ref().expect("ensured above");
         model
             .evaluate_on_demand(&def.ports, &mut self.values, time)
             .and_then(|()| finite(&def.info, &self.values, &def.info.on_demand_outputs))
@@ -386,10 +394,74 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    /// Forms the model's Jacobian at the current point unless it is formed already; a
+    /// non-finite entry is refused, naming its output and known.
+    fn ensure_jacobian(&mut self) -> FmiResult<()> {
+        if self.jacobian_current {
+            return Ok(());
+        }
+        let (def, time) = (self.def, self.time);
+        let index = &def.info.derivative_index;
+        if self.jacobian.len() != index.len() {
+            self.jacobian = vec![0.0; index.len()];
+        }
+        let model = self.model.as_ref().expect("ensured by the caller");
+        model
+            .jacobian(&def.ports, &self.values, time, &mut Jacobian::new(index, &mut self.jacobian))
+            .map_err(|why| error(format!("at t = {time}: {why}")))?;
+        if !self.jacobian.iter().all(|x| x.is_finite()) {
+            let at = self.jacobian.iter().position(|x| !x.is_finite()).expect("one is not finite");
+            let rows = index.unknowns.len();
+            let name = |vr: u32| &def.info.variables[vr as usize].name;
+            return Err(error(format!(
+                "at t = {time}: d {} / d {} is {}",
+                name(index.unknowns[at % rows]),
+                name(index.knowns[at / rows]),
+                self.jacobian[at]
+            )));
+        }
+        self.jacobian_current = true;
+        Ok(())
+    }
+
+    /// A directional derivative from [`Model::directional_derivative`], for models
+    /// without a Jacobian of their own.
+    fn seeded_derivative(
+        &mut self,
+        unknown: &[u32],
+        known: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> FmiResult<()> {
+        let (def, time) = (self.def, self.time);
+        // Scratch stores kept by the instance: the seed is all zeros between calls, and
+        // the unknowns read are zeroed before the model writes them.
+        let (dv, derivative) = &mut self.scratch;
+        for (&vr, &x) in known.iter().zip(seed) {
+            dv.as_mut_slice()[vr as usize] += x;
+        }
+        for &vr in unknown {
+            derivative.as_mut_slice()[vr as usize] = 0.0;
+        }
+        let model = self.model.as_ref().expect("ensured by the caller");
+        let result = model
+            .directional_derivative(&def.ports, &self.values, dv, time, derivative)
+            .map_err(|why| error(format!("at t = {time}: {why}")));
+        for &vr in known {
+            dv.as_mut_slice()[vr as usize] = 0.0;
+        }
+        result?;
+        for (o, &vr) in out.iter_mut().zip(unknown) {
+            *o = derivative.as_slice()[vr as usize];
+        }
+        Ok(())
+    }
+
     /// Inputs, parameters or the state changed: every output must be evaluated again.
     fn outputs_stale(&mut self) {
         self.outputs_current = false;
         self.on_demand_current = false;
+        self.jacobian_current = false;
     }
 
     fn write<T: Copy>(
@@ -820,57 +892,44 @@ impl<M: Model> Slave for Instance<M> {
                 "directional derivatives are not provided (providesDirectionalDerivative = false)",
             ));
         }
-        let variable = |vr: u32| {
-            info.variable(vr).ok_or_else(|| {
+        let index = &info.derivative_index;
+        let refused = |vr: u32, role: &str| match info.variable(vr) {
+            None => {
                 error(format!("unknown value reference {vr} (this FMU has 0..{})", info.variables.len() - 1))
-            })
+            }
+            Some(v) => error(format!("{} (value reference {vr}, a {}) is not {role}", v.name, v.type_name())),
         };
         for &vr in known {
-            let v = variable(vr)?;
-            if !(v.causality == Causality::Input || info.states.contains(&vr)) {
-                return Err(error(format!(
-                    "{} (value reference {vr}) is neither an input nor a state",
-                    v.name
-                )));
-            }
+            index.column(vr).ok_or_else(|| refused(vr, "a Real input or a continuous state"))?;
         }
         for &vr in unknown {
-            let v = variable(vr)?;
-            if v.causality != Causality::Output {
-                return Err(error(format!(
-                    "{} (value reference {vr}) is not an output or state derivative",
-                    v.name
-                )));
-            }
+            index.row(vr).ok_or_else(|| refused(vr, "a Real output or state derivative"))?;
         }
         if let Some(i) = seed.iter().position(|x| !x.is_finite()) {
             return Err(error(format!("dvKnown[{i}] must be finite, got {}", seed[i])));
         }
         self.ensure_model()?;
-        let (def, time) = (self.def, self.time);
-        // Scratch stores kept by the instance: the seed is all zeros between calls, and
-        // the unknowns read are zeroed before the model writes them.
-        let (dv, derivative) = &mut self.scratch;
-        for (&vr, &x) in known.iter().zip(seed) {
-            dv.as_mut_slice()[vr as usize] += x;
+        if M::JACOBIAN {
+            self.ensure_jacobian()?;
+            // Column-major: the column of known k starts at column(k) · (number of unknowns).
+            let rows = index.unknowns.len();
+            for (o, &u) in out.iter_mut().zip(unknown) {
+                let row = index.row(u).expect("checked above");
+                *o = known
+                    .iter()
+                    .zip(seed)
+                    .map(|(&k, &s)| self.jacobian[index.column(k).expect("checked above") * rows + row] * s)
+                    .sum();
+            }
+        } else {
+            self.seeded_derivative(unknown, known, seed, out)?;
         }
-        for &vr in unknown {
-            derivative.as_mut_slice()[vr as usize] = 0.0;
-        }
-        let model = self.model.as_ref().expect("ensured above");
-        let result = model
-            .directional_derivative(&def.ports, &self.values, dv, time, derivative)
-            .map_err(|why| error(format!("at t = {time}: {why}")))
-            .and_then(|()| {
-                finite(info, derivative, unknown)
-                    .map_err(|why| error(format!("derivative at t = {time}: {why}")))
-            });
-        for &vr in known {
-            dv.as_mut_slice()[vr as usize] = 0.0;
-        }
-        result?;
-        for (o, &vr) in out.iter_mut().zip(unknown) {
-            *o = derivative.as_slice()[vr as usize];
+        if let Some(i) = out.iter().position(|x| !x.is_finite()) {
+            let name = &info.variables[unknown[i] as usize].name;
+            return Err(error(format!(
+                "derivative of {name} at t = {} is {} for this seed",
+                self.time, out[i]
+            )));
         }
         Ok(Status::Ok)
     }
@@ -981,6 +1040,7 @@ impl<M: Model> Slave for Instance<M> {
         self.stop_time = s.stop_time;
         self.outputs_current = s.outputs_current;
         self.on_demand_current = s.on_demand_current;
+        self.jacobian_current = false;
         // A saved state was taken between steps: the last step it reports is the one
         // that ended in that state (a discarded one leaves the instance in StepFailed).
         self.last_step_status = if self.state == StepFailed { Status::Discard } else { Status::Ok };

@@ -8,6 +8,7 @@
 #[allow(unsafe_code)]
 pub mod abi;
 pub mod instance;
+pub mod jacobian;
 pub mod layout;
 pub mod logger;
 pub mod model;
@@ -17,6 +18,7 @@ pub mod serialization;
 pub mod variables;
 
 pub use instance::{FmuType, Instance, Slave};
+pub use jacobian::{DerivativeIndex, Jacobian};
 pub use logger::Logger;
 pub use model::{definition, Definition, EventUpdate, Model, Values};
 pub use model_description::model_description_xml;

@@ -7,6 +7,7 @@ use std::sync::{Mutex, OnceLock};
 
 use nalgebra::{Vector3, Vector6};
 
+use super::jacobian::Jacobian;
 use super::variables::{
     BlockRef, BooleanRef, DefaultExperiment, EnumRef, Enumeration, IntegerRef, ModelInfo, Port, RealRef,
     TableBuilder, Vec3Ref, Vec6Ref,
@@ -181,6 +182,25 @@ pub trait Model: Sized + Send + Clone + 'static {
         _derivative: &mut Values,
     ) -> Result<(), String> {
         Err("this model provides no directional derivatives".into())
+    }
+
+    /// Whether [`Model::jacobian`] is implemented. The shell then answers every
+    /// directional derivative from that matrix, formed once per point (state, inputs and
+    /// time), instead of calling [`Model::directional_derivative`].
+    const JACOBIAN: bool = false;
+
+    /// The exact Jacobian ∂(outputs)/∂(inputs, continuous states) at the current state,
+    /// inputs and time, written block by block with [`Jacobian::set`]. The store starts
+    /// at zero and keeps what was written at the last point: a model writes every block
+    /// that can be nonzero, every time, and never writes the others.
+    fn jacobian(
+        &self,
+        _ports: &Self::Ports,
+        _values: &Values,
+        _time: f64,
+        _jacobian: &mut Jacobian<'_>,
+    ) -> Result<(), String> {
+        Err("this model provides no Jacobian".into())
     }
 
     /// The state that `initialize` does not rebuild from the parameters, as numbers, for

@@ -9,6 +9,8 @@
 use std::marker::PhantomData;
 use std::ops::Range;
 
+use super::jacobian::DerivativeIndex;
+
 /// FMI 2.0 causality.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Causality {
@@ -580,6 +582,8 @@ pub struct ModelInfo {
     pub event_indicators: usize,
     /// Whether fmi2GetDirectionalDerivative is provided.
     pub directional_derivatives: bool,
+    /// Its unknowns and knowns, and their rows and columns in a dense Jacobian.
+    pub derivative_index: DerivativeIndex,
     pub default_experiment: DefaultExperiment,
     /// GUID, a name-based UUID of the rest of the description (set by `ModelInfo::new`).
     pub guid: String,
@@ -606,6 +610,7 @@ impl ModelInfo {
                 .map(|(vr, _)| vr)
                 .collect()
         };
+        let states: Vec<u32> = pairs.iter().map(|&(state, _)| state).collect();
         let mut info = Self {
             model_name: name,
             model_identifier: name,
@@ -614,7 +619,8 @@ impl ModelInfo {
             outputs: outputs_where(false),
             on_demand_outputs: outputs_where(true),
             has_inputs: variables.iter().any(|v| v.causality == Causality::Input),
-            states: pairs.iter().map(|&(state, _)| state).collect(),
+            derivative_index: DerivativeIndex::new(&variables, &states),
+            states,
             derivatives: pairs.iter().map(|&(_, derivative)| derivative).collect(),
             event_indicators,
             directional_derivatives,

@@ -2,15 +2,14 @@
 //! Inputs τ, τ_d and v_c are held over a step; η and ν are integrated from t to t + h.
 
 use crate::fmi::{
-    Bounds, DefaultExperiment, EnumRef, Enumeration, EventUpdate, Model, Port, RealRef, TableBuilder, Values,
-    Vec3Ref, Vec6Ref, POSITIVE,
+    Bounds, DefaultExperiment, EnumRef, Enumeration, EventUpdate, Jacobian, Model, Port, RealRef,
+    TableBuilder, Values, Vec3Ref, Vec6Ref, POSITIVE,
 };
 use crate::models::components::{units, BODY_ACCELERATION, BODY_FORCE, BODY_VELOCITY, POSE, POSE_RATE};
 use crate::models::vehicle_parameters::VehicleParameters;
 use crate::physics::integrator::{Integrator, Method, Settings};
-use crate::physics::{Jacobian, PlantJacobian, PlantState, StateParts, Vehicle, VehicleModel};
-use nalgebra::{Vector3, Vector6};
-use std::cell::RefCell;
+use crate::physics::{self, PlantState, StateParts, Vehicle, VehicleModel};
+use nalgebra::Matrix6;
 
 impl Enumeration for Method {
     const TYPE_NAME: &'static str = "IntegratorMethod";
@@ -50,39 +49,11 @@ pub struct RovPlant {
     vehicle: VehicleModel,
     state: PlantState,
     integrator: Integrator,
-    /// The Jacobian at the last point asked for: a master linearising makes one
-    /// directional-derivative call per column at the same state and forces.
-    linearization: RefCell<Option<Linearization>>,
-}
-
-/// ∂(η̇, ν̇)/∂(η, ν, τ) at (`state`, `tau`, `v_c`).
-#[derive(Debug, Clone)]
-struct Linearization {
-    state: PlantState,
-    tau: Vector6<f64>,
-    v_c: Vector3<f64>,
-    jacobian: PlantJacobian,
 }
 
 impl RovPlant {
     pub fn rhs_evaluations(&self) -> u64 {
         self.integrator.rhs_evaluations
-    }
-
-    /// The Jacobian of E1, E9 at the current state, `tau` and `v_c`, computed once per point.
-    fn jacobian_at(
-        &self,
-        tau: &Vector6<f64>,
-        v_c: &Vector3<f64>,
-    ) -> Result<std::cell::Ref<'_, PlantJacobian>, String> {
-        let here = |l: &Linearization| l.state == self.state && l.tau == *tau && l.v_c == *v_c;
-        if !self.linearization.borrow().as_ref().is_some_and(here) {
-            let (_, jacobian) =
-                self.vehicle.state_jacobian_in_current(&self.state, tau, v_c).map_err(|e| e.to_string())?;
-            *self.linearization.borrow_mut() =
-                Some(Linearization { state: self.state, tau: *tau, v_c: *v_c, jacobian });
-        }
-        Ok(std::cell::Ref::map(self.linearization.borrow(), |l| &l.as_ref().expect("set above").jacobian))
     }
 }
 
@@ -95,6 +66,7 @@ impl Model for RovPlant {
     const HAS_STATE: bool = true;
     const EVENT_INDICATORS: usize = 1;
     const DIRECTIONAL_DERIVATIVES: bool = true;
+    const JACOBIAN: bool = true;
     type Ports = Ports;
 
     fn declare(t: &mut TableBuilder) -> Ports {
@@ -140,12 +112,11 @@ impl Model for RovPlant {
         };
         settings.validate()?;
         let eta0 = values.vec6(p.eta0);
-        Jacobian::new(&eta0).map_err(|e| format!("initial attitude eta0: {e}"))?;
+        physics::Jacobian::new(&eta0).map_err(|e| format!("initial attitude eta0: {e}"))?;
         Ok(Self {
             vehicle: VehicleModel::new(&p.vehicle.read(values)).map_err(|e| e.0)?,
             state: PlantState::from_parts(&eta0, &values.vec6(p.nu0)),
             integrator: Integrator::new(settings),
-            linearization: RefCell::new(None),
         })
     }
 
@@ -166,52 +137,39 @@ impl Model for RovPlant {
         Ok(())
     }
 
-    /// ∂(η̇, ν̇)/∂(η, ν, τ, τ_d, v_c)·seed, exact: the Jacobian of E1, E9 (its structure filled
-    /// in, the rest by forward-mode dual numbers) is computed once per point and its
-    /// seeded columns combined. η and ν as outputs are the states themselves, so their
-    /// derivative is the seed.
-    fn directional_derivative(
-        &self,
-        p: &Ports,
-        values: &Values,
-        seed: &Values,
-        _time: f64,
-        derivative: &mut Values,
-    ) -> Result<(), String> {
+    /// ∂(η, ν, η̇, ν̇)/∂(η, ν, τ, τ_d, v_c), exact: E13 for η̇ and ν̇; η and ν as outputs
+    /// are the states themselves. τ and τ_d enter E2 as their sum, so they share columns.
+    fn jacobian(&self, p: &Ports, values: &Values, _time: f64, j: &mut Jacobian<'_>) -> Result<(), String> {
         let (tau, v_c) = (values.vec6(p.tau) + values.vec6(p.tau_d), values.vec3(p.v_c));
-        let jacobian = self.jacobian_at(&tau, &v_c)?;
-        // [dη; dν; dτ]: τ and τ_d enter as their sum. A master seeds one known at a time,
-        // so only the seeded columns are added.
-        let d_tau = seed.vec6(p.tau) + seed.vec6(p.tau_d);
-        let direction = [seed.vec6(p.eta), seed.vec6(p.nu), d_tau];
-        let mut d_x_dot = PlantState::zeros();
-        for (column, &s) in direction.iter().flat_map(|v| v.iter()).enumerate() {
-            if s != 0.0 {
-                d_x_dot += jacobian.column(column) * s;
-            }
-        }
-        // The current's three columns are not kept: seeding v_c is rare, one dual
-        // evaluation gives them.
-        let d_v_c = seed.vec3(p.v_c);
-        if d_v_c != Vector3::zeros() {
-            let zero = PlantState::zeros();
-            let (_, d_current) = self
+        let (_, a18) =
+            self.vehicle.state_jacobian_in_current(&self.state, &tau, &v_c).map_err(|e| e.to_string())?;
+        let mut a = nalgebra::SMatrix::<f64, 12, 21>::zeros();
+        a.fixed_view_mut::<12, 18>(0, 0).copy_from(&a18);
+        for k in 0..3 {
+            let d_v_c = nalgebra::Vector3::from_fn(|i, _| if i == k { 1.0 } else { 0.0 });
+            let (_, d) = self
                 .vehicle
                 .state_derivative_directional_in_current(
                     &self.state,
                     &tau,
                     &v_c,
-                    &zero,
-                    &Vector6::zeros(),
+                    &PlantState::zeros(),
+                    &nalgebra::Vector6::zeros(),
                     &d_v_c,
                 )
                 .map_err(|e| e.to_string())?;
-            d_x_dot += d_current;
+            a.set_column(18 + k, &d);
         }
-        derivative.set_vec6(p.eta, &seed.vec6(p.eta));
-        derivative.set_vec6(p.nu, &seed.vec6(p.nu));
-        derivative.set_vec6(p.eta_dot, &d_x_dot.eta());
-        derivative.set_vec6(p.nu_dot, &d_x_dot.nu());
+        let identity = Matrix6::identity();
+        j.set(p.eta, p.eta, &identity);
+        j.set(p.nu, p.nu, &identity);
+        for (output, row) in [(p.eta_dot, 0), (p.nu_dot, 6)] {
+            j.set(output, p.eta, &a.fixed_view::<6, 6>(row, 0));
+            j.set(output, p.nu, &a.fixed_view::<6, 6>(row, 6));
+            j.set(output, p.tau, &a.fixed_view::<6, 6>(row, 12));
+            j.set(output, p.tau_d, &a.fixed_view::<6, 6>(row, 12));
+            j.set(output, p.v_c, &a.fixed_view::<6, 3>(row, 18));
+        }
         Ok(())
     }
 
@@ -290,7 +248,7 @@ impl Model for RovPlant {
             return Err(format!("a plant state is 14 finite numbers, got {saved:?}"));
         }
         let state = PlantState::from_column_slice(x);
-        Jacobian::new(&state.eta()).map_err(|e| format!("saved attitude: {e}"))?;
+        physics::Jacobian::new(&state.eta()).map_err(|e| format!("saved attitude: {e}"))?;
         self.state = state;
         self.integrator.proposed_step = *proposed_step;
         self.integrator.rhs_evaluations = *evaluations as u64;
