@@ -3,12 +3,13 @@
 //! differences, for linearity in the seed, and for a value part bit-identical to the plain
 //! f64 functions.
 
-use nalgebra::{SVector, Vector6};
+use nalgebra::{SVector, Vector3, Vector6};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use rov_fmu::control::lsm::{lsm, lsm_directional, LsmGains};
 use rov_fmu::control::mcsmc::{mcsmc, mcsmc_directional, Formulation, McsmcGains};
 use rov_fmu::control::{Command, Measurement, Reference};
+use rov_fmu::physics::kinematics::rzyx;
 use rov_fmu::physics::{PlantState, StateParts, Vehicle, VehicleModel};
 
 const POINTS: usize = 300;
@@ -150,48 +151,129 @@ fn acceleration_directional_derivative_is_the_plant_lower_half() {
     }
 }
 
+/// Points for the Jacobian checks: pitch within ±1.2 rad, in still water or in a current of
+/// random direction and a speed up to 1.5 m/s.
+const JACOBIAN_POINTS: usize = 200;
+/// Largest relative difference (‖·‖∞ of a column, floored) between a column of the
+/// analytic Jacobian (E13) and the dual-number directional derivative along its unit vector.
+const JACOBIAN_TOLERANCE: f64 = 1e-12;
+/// Below this the ‖·‖∞ of a column is taken as this (columns that vanish up to round-off).
+const JACOBIAN_FLOOR: f64 = 1e-9;
+
+/// The two vehicles, and RexROV with its centre of gravity off the origin (r_g ≠ 0 couples
+/// the rigid body's linear and angular motion in M_RB and C_RB, E3–E4).
+fn jacobian_vehicles() -> Vec<(&'static str, VehicleModel)> {
+    let mut offset = Vehicle::rexrov();
+    offset.r_g = Vector3::new(0.03, -0.02, 0.05);
+    let mut v = vehicles().to_vec();
+    v.push(("RexROV, r_g off the origin", VehicleModel::new(&offset).unwrap()));
+    v
+}
+
+fn jacobian_point(rng: &mut StdRng, still_water: bool) -> (PlantPoint, Vector3<f64>) {
+    let mut p = plant_point(rng);
+    p.x[4] = rng.random_range(-1.2..1.2);
+    let v_c = if still_water {
+        Vector3::zeros()
+    } else {
+        let direction = Vector3::from_fn(|_, _| rng.random_range(-1.0..1.0)).normalize();
+        direction * rng.random_range(0.0..1.5)
+    };
+    (p, v_c)
+}
+
+/// The unit vector e_j of (x, τ, v_c) ∈ ℝ²¹, split into its three parts.
+fn unit_seed(j: usize) -> (PlantState, Vector6<f64>, Vector3<f64>) {
+    let mut seed = SVector::<f64, 21>::zeros();
+    seed[j] = 1.0;
+    (seed.fixed_rows::<12>(0).into(), seed.fixed_rows::<6>(12).into(), seed.fixed_rows::<3>(18).into())
+}
+
+/// E13: every column of the analytic Jacobian, the three of the current included, is the
+/// dual-number directional derivative along its unit vector, in still water and in a
+/// current; what the form of E1, E9 fixes is exact.
 #[test]
 fn plant_jacobian_columns_are_unit_directional_derivatives() {
     let mut rng = StdRng::seed_from_u64(5);
-    for (name, model) in vehicles() {
-        for _ in 0..50 {
-            let p = plant_point(&mut rng);
-            let (f, jac) = model.state_jacobian(&p.x, &p.tau).unwrap();
-            assert_bits(&f, &model.state_derivative(&p.x, &p.tau).unwrap(), "f");
-            for j in 0..18 {
-                let (mut dx, mut dtau) = (PlantState::zeros(), Vector6::zeros());
-                if j < 12 {
-                    dx[j] = 1.0;
-                } else {
-                    dtau[j - 12] = 1.0;
+    for (name, model) in jacobian_vehicles() {
+        for still_water in [true, false] {
+            let water = if still_water { "still water" } else { "in a current" };
+            // Worst relative error over the column groups Θ, ν, τ, v_c.
+            let mut worst = [0.0f64; 4];
+            for k in 0..JACOBIAN_POINTS {
+                let (mut p, v_c) = jacobian_point(&mut rng, still_water);
+                if k % 5 == 0 {
+                    // A component of ν_r = ν − [Rᵀv_c; 0] exactly 0, where |ν_r,ᵢ| has a kink
+                    // (the slope of D_Q|ν_r,ᵢ|ν_r,ᵢ is 0 there).
+                    let (phi, theta, psi) = (p.x[3], p.x[4], p.x[5]);
+                    let v_b = rzyx(phi, theta, psi).transpose() * v_c;
+                    let i = (k / 5) % 6;
+                    p.x[6 + i] = if i < 3 { v_b[i] } else { 0.0 };
                 }
-                let (_, column) = model.state_derivative_directional(&p.x, &p.tau, &dx, &dtau).unwrap();
-                let error = inf_norm(&(jac.column(j) - column)) / inf_norm(&column).max(1e-300);
-                assert!(error < 1e-14, "{name}: column {j} differs by {error:e}");
+                let (f, jac) = model.state_jacobian_in_current(&p.x, &p.tau, &v_c).unwrap();
+                assert_bits(&f, &model.state_derivative_in_current(&p.x, &p.tau, &v_c).unwrap(), "f");
+                if still_water {
+                    let (f_still, jac_still) = model.state_jacobian(&p.x, &p.tau).unwrap();
+                    assert_bits(&f_still, &model.state_derivative(&p.x, &p.tau).unwrap(), "f");
+                    assert!(jac.iter().zip(jac_still.iter()).all(|(a, b)| a.to_bits() == b.to_bits()));
+                }
+                for j in 0..21 {
+                    let (dx, dtau, dv_c) = unit_seed(j);
+                    let (_, column) = model
+                        .state_derivative_directional_in_current(&p.x, &p.tau, &v_c, &dx, &dtau, &dv_c)
+                        .unwrap();
+                    let error = relative(&jac.column(j).into_owned(), &column, JACOBIAN_FLOOR);
+                    assert!(
+                        error < JACOBIAN_TOLERANCE,
+                        "{name}, {water}: column {j} differs by {error:e}:\n{}\nvs {column}",
+                        jac.column(j)
+                    );
+                    let group = match j {
+                        0..=5 => 0,
+                        6..=11 => 1,
+                        12..=17 => 2,
+                        _ => 3,
+                    };
+                    worst[group] = worst[group].max(error);
+                }
+                // f does not depend on the position; η̇ = J(η)ν depends on neither τ nor v_c;
+                // ∂ν̇/∂τ = M⁻¹.
+                assert!(jac.columns(0, 3).iter().all(|&v| v == 0.0), "{name}: ∂f/∂(x, y, z) must be 0");
+                assert!(
+                    jac.view((0, 12), (6, 9)).iter().all(|&v| v == 0.0),
+                    "{name}: ∂η̇/∂(τ, v_c) must be 0"
+                );
+                let d_tau = jac.fixed_view::<6, 6>(6, 12);
+                assert!(
+                    d_tau.iter().zip(model.mass_matrix_inv.iter()).all(|(a, b)| a.to_bits() == b.to_bits()),
+                    "{name}: ∂ν̇/∂τ must be M⁻¹"
+                );
+                // The Jacobian applied to a seed is the directional derivative along it.
+                let (dx, dtau) = plant_seed(&mut rng);
+                let dv_c = Vector3::from_fn(|_, _| rng.random_range(-1.0..1.0));
+                let mut seed = SVector::<f64, 21>::zeros();
+                seed.fixed_rows_mut::<12>(0).copy_from(&dx);
+                seed.fixed_rows_mut::<6>(12).copy_from(&dtau);
+                seed.fixed_rows_mut::<3>(18).copy_from(&dv_c);
+                let (_, jv) = model
+                    .state_derivative_directional_in_current(&p.x, &p.tau, &v_c, &dx, &dtau, &dv_c)
+                    .unwrap();
+                let error = relative(&(jac * seed), &jv, 1e-3);
+                assert!(error < 1e-12, "{name}, {water}: J seed != J v ({error:e})");
             }
-            // f does not depend on the position, and ∂f/∂τ = [0; M⁻¹].
-            assert!(jac.columns(0, 3).iter().all(|&v| v == 0.0), "{name}: ∂f/∂(x, y, z) must be 0");
-            let d_tau = jac.fixed_view::<12, 6>(0, 12);
-            assert!(d_tau.fixed_view::<6, 6>(0, 0).iter().all(|&v| v == 0.0));
-            let error = (d_tau.fixed_view::<6, 6>(6, 0) - model.mass_matrix_inv).norm()
-                / model.mass_matrix_inv.norm();
-            assert!(error < 1e-15, "{name}: ∂ν̇/∂τ differs from M⁻¹ by {error:e}");
-            // The Jacobian applied to a seed is the directional derivative along it.
-            let (dx, dtau) = plant_seed(&mut rng);
-            let mut seed = SVector::<f64, 18>::zeros();
-            seed.fixed_rows_mut::<12>(0).copy_from(&dx);
-            seed.fixed_rows_mut::<6>(12).copy_from(&dtau);
-            let (_, jv) = model.state_derivative_directional(&p.x, &p.tau, &dx, &dtau).unwrap();
-            assert!(relative(&(jac * seed), &jv, 1e-3) < 1e-12, "{name}: J seed != J v");
+            println!(
+                "Jacobian, {name}, {water}: {JACOBIAN_POINTS} points, worst relative column error \
+                 {:.1e} (Θ), {:.1e} (ν), {:.1e} (τ), {:.1e} (v_c)",
+                worst[0], worst[1], worst[2], worst[3]
+            );
         }
     }
 }
 
 /// E9: in a current the directional derivative along (dx, dτ, dv_c) matches central
-/// differences, and the Jacobian's (x, τ) columns are the unit directional derivatives.
+/// differences, and the Jacobian (E13) applied to (dx, dτ, dv_c) is that derivative.
 #[test]
 fn plant_derivatives_in_a_current_match_finite_differences() {
-    use nalgebra::Vector3;
     let mut rng = StdRng::seed_from_u64(9);
     for (name, model) in vehicles() {
         let mut worst = Worst::default();
@@ -214,14 +296,11 @@ fn plant_derivatives_in_a_current_match_finite_differences() {
             worst.fd = worst.fd.max(error);
 
             let (_, jac) = model.state_jacobian_in_current(&p.x, &p.tau, &v_c).unwrap();
-            let no_current = Vector3::zeros();
-            let mut seed = SVector::<f64, 18>::zeros();
+            let mut seed = SVector::<f64, 21>::zeros();
             seed.fixed_rows_mut::<12>(0).copy_from(&dx);
             seed.fixed_rows_mut::<6>(12).copy_from(&dtau);
-            let (_, j_xtau) = model
-                .state_derivative_directional_in_current(&p.x, &p.tau, &v_c, &dx, &dtau, &no_current)
-                .unwrap();
-            assert!(relative(&(jac * seed), &j_xtau, 1e-3) < 1e-12, "{name}: J seed != J v in a current");
+            seed.fixed_rows_mut::<3>(18).copy_from(&dv_c);
+            assert!(relative(&(jac * seed), &jv, 1e-3) < 1e-12, "{name}: J seed != J v in a current");
             worst.points += 1;
         }
         worst.report(&format!("plant in a current, {name}"));

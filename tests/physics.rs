@@ -314,8 +314,11 @@ fn zero_current_is_still_water_bit_for_bit() {
             let still = model.state_derivative(&x, &tau).unwrap();
             let zero = model.state_derivative_in_current(&x, &tau, &Vector3::zeros()).unwrap();
             assert!(still.iter().zip(zero.iter()).all(|(a, b)| a.to_bits() == b.to_bits()));
-            let (_, j_still) = model.state_jacobian(&x, &tau).unwrap();
-            let (_, j_zero) = model.state_jacobian_in_current(&x, &tau, &Vector3::zeros()).unwrap();
+            // The Jacobian (E13, 12×21: x, τ, v_c) and the f that comes with it.
+            let (f_still, j_still) = model.state_jacobian(&x, &tau).unwrap();
+            let (f_zero, j_zero) = model.state_jacobian_in_current(&x, &tau, &Vector3::zeros()).unwrap();
+            assert!(f_still.iter().zip(still.iter()).all(|(a, b)| a.to_bits() == b.to_bits()));
+            assert!(f_zero.iter().zip(still.iter()).all(|(a, b)| a.to_bits() == b.to_bits()));
             assert!(j_still.iter().zip(j_zero.iter()).all(|(a, b)| a.to_bits() == b.to_bits()));
         }
     }

@@ -4,7 +4,7 @@
 //! the code against the textbook. Everything is generic over the scalar ([`Real`]): `f64`
 //! for values, `Dual64` for exact directional derivatives.
 
-use nalgebra::{Matrix3, Vector3, Vector6};
+use nalgebra::{Matrix3, SMatrix, Vector3, Vector6};
 
 use super::kinetics::smtrx;
 use super::scalar::Real;
@@ -158,6 +158,14 @@ impl<T: Real> Jacobian<T> {
         let euler_rates = T::mat3_vec(&self.t, &omega);
         let (phi_dot, theta_dot) = (euler_rates[0], euler_rates[1]);
         let r_dot = self.r * smtrx(&omega);
+        let (dt_dphi, dt_dtheta) = self.rate_transform_partials();
+        let t_dot = dt_dphi * phi_dot + dt_dtheta * theta_dot;
+        stack(T::mat3_vec(&r_dot, &upper(w)), T::mat3_vec(&t_dot, &lower(w)))
+    }
+
+    /// E1: (∂T/∂φ, ∂T/∂θ), the entries of T(φ, θ) differentiated (T does not depend on ψ).
+    #[inline(always)]
+    fn rate_transform_partials(&self) -> (Matrix3<T>, Matrix3<T>) {
         let EulerTrig { sphi, cphi, sth, cth, .. } = self.trig;
         let tth = sth.quot(cth);
         let sec2 = T::one().quot(cth * cth);
@@ -184,8 +192,36 @@ impl<T: Real> Jacobian<T> {
             sphi * sth * sec2,
             cphi * sth * sec2,
         );
-        let t_dot = dt_dphi * phi_dot + dt_dtheta * theta_dot;
-        stack(T::mat3_vec(&r_dot, &upper(w)), T::mat3_vec(&t_dot, &lower(w)))
+        (dt_dphi, dt_dtheta)
+    }
+}
+
+impl Jacobian<f64> {
+    /// E13: ∂(J(η)ν)/∂Θ, the attitude columns of ∂η̇/∂x (η̇ = J(η)ν does not depend on the
+    /// position). ∂R/∂Θₖ = R S(aₖ) with aₖ = T⁻¹eₖ the k-th column of T⁻¹ (ω = T⁻¹Θ̇ and
+    /// Ṙ = R S(ω)), so ∂(Rν₁)/∂Θ = [R (aₖ × ν₁)]ₖ; ∂(Tν₂)/∂Θ =
+    /// [∂T/∂φ ν₂, ∂T/∂θ ν₂, 0].
+    #[inline(always)]
+    pub fn attitude_partials(&self, nu: &Vector6<f64>) -> SMatrix<f64, 6, 3> {
+        let (nu1, omega) = (upper(nu), lower(nu));
+        let axes_cross_nu1: [Vector3<f64>; 3] = std::array::from_fn(|k| {
+            let a = self.t_inv.fixed_view::<3, 1>(0, k);
+            Vector3::new(a[0], a[1], a[2]).cross(&nu1)
+        });
+        let d_linear = self.r * Matrix3::from_columns(&axes_cross_nu1);
+        let (dt_dphi, dt_dtheta) = self.rate_transform_partials();
+        let d_angular = [dt_dphi * omega, dt_dtheta * omega, Vector3::zeros()];
+        SMatrix::from_columns(&std::array::from_fn::<_, 3, _>(|k| {
+            let top = d_linear.fixed_view::<3, 1>(0, k);
+            stack(Vector3::new(top[0], top[1], top[2]), d_angular[k])
+        }))
+    }
+
+    /// E13: ∂(Rᵀ(Θ) v)/∂Θ = S(Rᵀv) T⁻¹ for a vector v fixed in {n} (∂Rᵀ/∂Θₖ = −S(aₖ) Rᵀ,
+    /// so the k-th column is −aₖ × Rᵀv), given `body` = Rᵀv.
+    #[inline(always)]
+    pub fn body_vector_attitude_partials(&self, body: &Vector3<f64>) -> Matrix3<f64> {
+        smtrx(body) * self.t_inv
     }
 }
 

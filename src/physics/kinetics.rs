@@ -3,7 +3,7 @@
 //! products rather than by building the 6×6 matrix: same equations, a third of the work.
 //! The state-dependent terms are generic over the scalar ([`Real`]); parameters are f64.
 
-use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, Matrix6x3, Vector3, Vector6};
 
 use super::kinematics::{lower, stack, upper};
 use super::scalar::Real;
@@ -116,6 +116,52 @@ pub fn gvect_sin_cos<T: Real>(
     )
 }
 
+/// E13 (E4 differentiated): ∂(C(ν)ν)/∂ν for C = m2c(M, ·). C(ν)ν is bilinear in ν, so
+/// ∂(C(ν)ν)/∂ν eₖ = C(ν)eₖ + C(eₖ)ν, with C(eₖ)ν = [ν₂ × δa; ν₁ × δa + ν₂ × δb] from the
+/// product form of E4, (δa; δb) = M eₖ the k-th column of M:
+/// ∂(C(ν)ν)/∂ν = C(ν) + [[S(ν₂), 0], [S(ν₁), S(ν₂)]] M.
+#[inline(always)]
+pub fn coriolis_jacobian(m: &Matrix6<f64>, nu: &Vector6<f64>) -> Matrix6<f64> {
+    let (nu1, nu2) = (upper(nu), lower(nu));
+    let c = m2c(m, nu);
+    let columns: [Vector6<f64>; 6] = std::array::from_fn(|k| {
+        let da = Vector3::new(m[(0, k)], m[(1, k)], m[(2, k)]);
+        let db = Vector3::new(m[(3, k)], m[(4, k)], m[(5, k)]);
+        let c_e_nu = stack(nu2.cross(&da), nu1.cross(&da) + nu2.cross(&db));
+        Vector6::from_fn(|i, _| c[(i, k)] + c_e_nu[i])
+    });
+    Matrix6::from_columns(&columns)
+}
+
+/// E13 (E5 differentiated): the diagonal of ∂(D(ν)ν)/∂ν, D_L + 2 D_Q ∘ |ν| (the slope of
+/// D_Q,ᵢ|νᵢ|νᵢ is 2 D_Q,ᵢ|νᵢ|, 0 at νᵢ = 0).
+#[inline(always)]
+pub fn damping_jacobian(d_lin: &Vector6<f64>, d_quad: &Vector6<f64>, nu: &Vector6<f64>) -> Vector6<f64> {
+    Vector6::from_fn(|i, _| 2.0 * d_quad[i] * nu[i].abs() + d_lin[i])
+}
+
+/// E13 (E6 differentiated): ∂g/∂(φ, θ, ψ). E6 is g(η) = −[(W − B) d; (W r_g − B r_b) × d]
+/// with d = Rᵀe₃ = [−sθ, cθ sφ, cθ cφ] the downward direction in {b}, so
+/// ∂g/∂Θₖ = −[(W − B) ∂d/∂Θₖ; (W r_g − B r_b) × ∂d/∂Θₖ], with
+/// ∂d/∂φ = [0, cθ cφ, −cθ sφ], ∂d/∂θ = [−cθ, −sθ sφ, −sθ cφ] and ∂d/∂ψ = 0.
+#[inline(always)]
+pub fn gvect_attitude_jacobian(
+    weight: f64,
+    buoyancy: f64,
+    (sth, cth): (f64, f64),
+    (sphi, cphi): (f64, f64),
+    r_g: &Vector3<f64>,
+    r_b: &Vector3<f64>,
+) -> Matrix6x3<f64> {
+    // −[(W − B) δd; c × δd] = [(B − W) δd; δd × c], c = W r_g − B r_b.
+    let lever = r_g * weight - r_b * buoyancy;
+    let column = |dd: Vector3<f64>| stack(dd * (buoyancy - weight), dd.cross(&lever));
+    let mut dg = Matrix6x3::zeros();
+    dg.set_column(0, &column(Vector3::new(0.0, cth * cphi, -cth * sphi)));
+    dg.set_column(1, &column(Vector3::new(-cth, -sth * sphi, -sth * cphi)));
+    dg
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -125,6 +171,30 @@ mod tests {
         let a = Vector3::new(1.0, -2.0, 0.5);
         let b = Vector3::new(0.3, 0.7, -1.1);
         assert!((smtrx(&a) * b - a.cross(&b)).norm() < 1e-15);
+    }
+
+    /// E13 uses that C_RB(ν)ν sees the linear velocity only through M_RB:
+    /// ∂(C_RB(ν)ν)/∂ν₁ = M_RB[:, 1..3] S(ν₂) (Fossen's velocity-independent C_RB).
+    #[test]
+    fn rigid_body_coriolis_linear_velocity_columns() {
+        let m_rb = rigid_body_mass_matrix(
+            20.0,
+            &Vector3::new(0.03, -0.02, 0.05),
+            &Matrix3::new(1.0, 0.1, 0.0, 0.1, 2.0, 0.05, 0.0, 0.05, 3.0),
+        );
+        let nu = Vector6::new(0.3, -0.2, 0.1, 0.4, -0.5, 0.6);
+        let d = coriolis_jacobian(&m_rb, &nu);
+        let expected = m_rb.fixed_columns::<3>(0) * smtrx(&lower(&nu));
+        assert!((d.fixed_columns::<3>(0) - expected).norm() < 1e-13 * expected.norm());
+        // and the whole Jacobian is the derivative of C(ν)ν (central differences, exact for
+        // a quadratic up to round-off).
+        let h = 1e-4;
+        for k in 0..6 {
+            let e = Vector6::from_fn(|i, _| if i == k { h } else { 0.0 });
+            let (p, q) = (nu + e, nu - e);
+            let fd = (coriolis_force(&m_rb, &p, &p) - coriolis_force(&m_rb, &q, &q)) / (2.0 * h);
+            assert!((d.column(k) - fd).norm() < 1e-10);
+        }
     }
 
     #[test]

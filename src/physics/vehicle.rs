@@ -1,13 +1,14 @@
 //! Vehicle parameters (docs/model.md §2, vehicle parameter sets) and the derived rigid-body + hydrodynamic model that
 //! evaluates the equations of motion E1–E6.
 
-use nalgebra::{Matrix3, Matrix6, SMatrix, SVector, Vector3, Vector6};
+use nalgebra::{ArrayStorage, Matrix3, Matrix6, Matrix6x3, SMatrix, SVector, Vector3, Vector6};
 
 use super::kinematics::{lower, stack, Jacobian, PitchSingularity};
 use super::kinetics::{
-    coriolis_force, damping_force, gvect, gvect_sin_cos, rigid_body_mass_matrix, symmetrize,
+    coriolis_force, coriolis_jacobian, damping_force, damping_jacobian, gvect, gvect_attitude_jacobian,
+    gvect_sin_cos, rigid_body_mass_matrix, smtrx, symmetrize,
 };
-use super::scalar::{join, lift, split, Dual64, Real};
+use super::scalar::{join, split, Real};
 
 /// Physical parameters of a vehicle, as a user sets them (SI units, {b} frame, FRD).
 #[derive(Debug, Clone, PartialEq)]
@@ -254,7 +255,7 @@ impl VehicleModel {
         Ok(x_dot)
     }
 
-    /// E1 + E2 (E9 in a current) with the intermediate J(η), g(η) and current in {b}.
+    /// E1 + E2 (E9 in a current) with the intermediate J(η) and current in {b}.
     #[inline(always)]
     fn right_hand_side<T: Real>(
         &self,
@@ -275,7 +276,7 @@ impl VehicleModel {
             None => self.acceleration_with_restoring(&restoring, nu, tau),
             Some(v_b) => self.acceleration_in_current(&restoring, nu, tau, v_b),
         };
-        Ok(RightHandSide { j, restoring, current_body, eta_dot, nu_dot })
+        Ok(RightHandSide { j, current_body, eta_dot, nu_dot })
     }
 
     /// E1 + E2: the state derivative ẋ = f(x, τ) = [J(η)ν; ν̇] of x = [η; ν].
@@ -346,13 +347,11 @@ impl VehicleModel {
         split(&self.acceleration(&join(eta, d_eta), &join(nu, d_nu), &join(tau, d_tau)))
     }
 
-    /// f(x, τ) and the full Jacobian [∂f/∂x ∂f/∂τ] (12×18), exact to round-off: column j
-    /// is the directional derivative along the j-th unit vector of (x, τ), as
-    /// [`Self::state_derivative_directional`] gives it. What the form of E1–E2 fixes is
-    /// filled in directly instead of differentiated: ∂f/∂(x_n, y_n, z_n) = 0 (f does not
-    /// depend on the position), ∂f/∂τ = [0; M⁻¹] (f is affine in τ), ∂η̇/∂ν = J(η) (η̇ is
-    /// linear in ν). The three attitude columns take one directional derivative of f each,
-    /// and ∂ν̇/∂ν one directional derivative of ν̇ per column with g(η) held.
+    /// f(x, τ) and the full Jacobian [∂f/∂x ∂f/∂τ ∂f/∂v_c] (12×21, [`PlantJacobian`]) in
+    /// still water, in closed form (docs/model.md E13). The ∂f/∂v_c columns are the slope of
+    /// E9 at v_c = 0. f is bit-identical to [`Self::state_derivative`]; the Jacobian agrees
+    /// with [`Self::state_derivative_directional_in_current`] along each unit vector to
+    /// round-off (where a component of ν_r is exactly 0 the slope of |ν_r,ᵢ| is 0 in both).
     pub fn state_jacobian(
         &self,
         x: &PlantState,
@@ -361,9 +360,21 @@ impl VehicleModel {
         self.state_jacobian_in_current(x, tau, &Vector3::zeros())
     }
 
-    /// [`Self::state_jacobian`] in the current `v_c` (E9): the same structure holds (f does
-    /// not depend on the position and is affine in τ; the current in {b} depends on the
-    /// attitude alone, so it is held in the ν columns).
+    /// E13: [`Self::state_jacobian`] in the current `v_c` (E9; E2 at v_c = 0), with f
+    /// bit-identical to [`Self::state_derivative_in_current`]. What the form of E1, E9
+    /// fixes is filled in directly: ∂f/∂p = 0, ∂f/∂τ = [0; M⁻¹], ∂η̇/∂ν = J(η),
+    /// ∂η̇/∂v_c = 0. The rest, with F the internal force of E9 (ν̇ = M⁻¹(τ − F)) and the
+    /// current in {b}, v_b = Rᵀv_c:
+    ///
+    ///     ∂η̇/∂Θ   = [R (aₖ × ν₁); ∂T/∂Θₖ ν₂]ₖ              (Jacobian::attitude_partials)
+    ///     ∂ν̇/∂ν   = −M⁻¹ ∂F/∂ν                             (Self::internal_force_jacobian)
+    ///     ∂ν̇/∂v_b = −∂ν̇/∂ν₁ − [S(ω); 0]
+    ///     ∂ν̇/∂v_c = ∂ν̇/∂v_b Rᵀ
+    ///     ∂ν̇/∂Θ   = −M⁻¹ ∂g/∂Θ + ∂ν̇/∂v_b S(v_b) T⁻¹
+    ///
+    /// ∂ν̇/∂v_b follows from ν_r = ν − [v_b; 0]: the added mass, C_A and D see v_b as −ν₁,
+    /// and what is left, ∂F/∂ν₁ + ∂F/∂v_b = ∂(C_RB(ν)ν)/∂ν₁ + M_A[:, 1..3] S(ω), is
+    /// M[:, 1..3] S(ω) (docs/model.md E13), which M⁻¹ takes to [S(ω); 0].
     pub fn state_jacobian_in_current(
         &self,
         x: &PlantState,
@@ -371,41 +382,74 @@ impl VehicleModel {
         v_c: &Vector3<f64>,
     ) -> Result<(PlantState, PlantJacobian), PitchSingularity> {
         let (eta, nu) = (x.eta(), x.nu());
-        let current = flowing(v_c);
-        let RightHandSide { j, restoring, current_body, eta_dot, nu_dot } =
-            self.right_hand_side(&eta, &nu, tau, current)?;
+        let RightHandSide { j, current_body, eta_dot, nu_dot } =
+            self.right_hand_side(&eta, &nu, tau, flowing(v_c))?;
         let f = PlantState::from_parts(&eta_dot, &nu_dot);
+        let mut jacobian = ZERO_JACOBIAN;
 
-        let mut jacobian = PlantJacobian::zeros();
+        // η̇ = J(η)ν (E1).
+        jacobian.fixed_view_mut::<6, 3>(0, 3).copy_from(&j.attitude_partials(&nu));
         jacobian.fixed_view_mut::<3, 3>(0, 6).copy_from(&j.r);
         jacobian.fixed_view_mut::<3, 3>(3, 9).copy_from(&j.t);
-        jacobian.fixed_view_mut::<6, 6>(6, 12).copy_from(&self.mass_matrix_inv);
-        let no_current = Vector3::zeros();
-        for column in 3..6 {
-            let mut dx = PlantState::zeros();
-            dx[column] = 1.0;
-            let (_, derivative) = self.state_derivative_directional_in_current(
-                x,
-                tau,
-                v_c,
-                &dx,
-                &Vector6::zeros(),
-                &no_current,
-            )?;
-            jacobian.set_column(column, &derivative);
-        }
-        let (restoring, tau) = (lift::<Dual64, 6>(&restoring), lift::<Dual64, 6>(tau));
-        let current_body = current_body.map(|v_b| lift::<Dual64, 3>(&v_b));
-        for k in 0..6 {
-            let nu_seeded = join(&nu, &Vector6::from_fn(|i, _| if i == k { 1.0 } else { 0.0 }));
-            let acceleration = match &current_body {
-                None => self.acceleration_with_restoring(&restoring, &nu_seeded, &tau),
-                Some(v_b) => self.acceleration_in_current(&restoring, &nu_seeded, &tau, v_b),
-            };
-            let (_, d_nu_dot) = split(&acceleration);
-            jacobian.fixed_view_mut::<6, 1>(6, 6 + k).copy_from(&d_nu_dot);
+
+        // ν̇ = M⁻¹(τ − F) (E2, E9). The products with −M⁻¹ are formed in place (gemm with
+        // α = −1, β = 0: the zeros there are not read).
+        let m_inv = &self.mass_matrix_inv;
+        let d_force = self.internal_force_jacobian(&nu, current_body.as_ref());
+        jacobian.fixed_view_mut::<6, 6>(6, 6).gemm(-1.0, m_inv, &d_force, 0.0);
+        jacobian.fixed_view_mut::<6, 6>(6, 12).copy_from(m_inv);
+        // g(η) depends on φ and θ alone (E6).
+        let ((sphi, cphi), (sth, cth)) = j.roll_pitch_sin_cos();
+        let d_restoring = gvect_attitude_jacobian(
+            self.weight,
+            self.buoyancy,
+            (sth, cth),
+            (sphi, cphi),
+            &self.r_g,
+            &self.r_b,
+        );
+        jacobian.fixed_view_mut::<6, 2>(6, 3).gemm(-1.0, m_inv, &d_restoring.fixed_columns::<2>(0), 0.0);
+        // The current in {b}.
+        let s_omega = smtrx(&lower(&nu));
+        let d_current_body =
+            Matrix6x3::from_fn(|i, k| -jacobian[(6 + i, 6 + k)] - if i < 3 { s_omega[(i, k)] } else { 0.0 });
+        jacobian.fixed_view_mut::<6, 3>(6, 18).copy_from(&(d_current_body * j.r.transpose()));
+        if let Some(v_b) = &current_body {
+            let d_attitude = d_current_body * j.body_vector_attitude_partials(v_b);
+            let mut view = jacobian.fixed_view_mut::<6, 3>(6, 3);
+            view += d_attitude;
         }
         Ok((f, jacobian))
+    }
+
+    /// E13: ∂F/∂ν for the internal force of E9,
+    /// F = C_RB(ν)ν + C_A(ν_r)ν_r + D(ν_r)ν_r + g(η) − M_A ν̇_c, given the current in {b},
+    /// v_b = Rᵀ v_c (`None` in still water). With ν̇_c = [−ω × v_b; 0] = [S(v_b) ω; 0]:
+    ///
+    ///     ∂F/∂ν = ∂(C_RB(ν)ν)/∂ν + ∂(C_A(ν_r)ν_r)/∂ν_r + diag(D_L + 2 D_Q ∘ |ν_r|)
+    ///             − M_A [[0, S(v_b)], [0, 0]]
+    ///
+    /// In still water (E2, ν_r = ν) this is ∂(C(ν)ν)/∂ν + diag(D_L + 2 D_Q ∘ |ν|) with C from
+    /// the full M, as E2 evaluates it.
+    #[inline(always)]
+    fn internal_force_jacobian(
+        &self,
+        nu: &Vector6<f64>,
+        current_body: Option<&Vector3<f64>>,
+    ) -> Matrix6<f64> {
+        let damping =
+            |nu_r: &Vector6<f64>| damping_jacobian(&self.linear_damping, &self.quadratic_damping, nu_r);
+        let Some(v_b) = current_body else {
+            return coriolis_jacobian(&self.mass_matrix, nu) + Matrix6::from_diagonal(&damping(nu));
+        };
+        let nu_r = nu - stack(*v_b, Vector3::zeros());
+        let mut d_force = coriolis_jacobian(&self.rigid_body_mass, nu)
+            + coriolis_jacobian(&self.added_mass, &nu_r)
+            + Matrix6::from_diagonal(&damping(&nu_r));
+        let added_mass_linear = Matrix6x3::from_fn(|i, k| self.added_mass[(i, k)]);
+        let mut d_omega = d_force.fixed_columns_mut::<3>(3);
+        d_omega -= added_mass_linear * smtrx(v_b);
+        d_force
     }
 
     /// Kinetic energy ½ νᵀ M ν (J).
@@ -419,10 +463,9 @@ fn flowing(v_c: &Vector3<f64>) -> Option<&Vector3<f64>> {
     (*v_c != Vector3::zeros()).then_some(v_c)
 }
 
-/// E1 + E2 at one point, with the J(η), g(η) and current in {b} it was formed from.
+/// E1 + E2 at one point, with the J(η) and current in {b} it was formed from.
 struct RightHandSide<T: Real> {
     j: Jacobian<T>,
-    restoring: Vector6<T>,
     current_body: Option<Vector3<T>>,
     eta_dot: Vector6<T>,
     nu_dot: Vector6<T>,
@@ -431,8 +474,12 @@ struct RightHandSide<T: Real> {
 /// The plant state x = [η; ν] ∈ ℝ¹².
 pub type PlantState = SVector<f64, 12>;
 
-/// [∂f/∂x ∂f/∂τ] of ẋ = f(x, τ): 12 rows (ẋ), 12 + 6 columns (x, then τ).
-pub type PlantJacobian = SMatrix<f64, 12, 18>;
+/// [∂f/∂x ∂f/∂τ ∂f/∂v_c] of ẋ = f(x, τ, v_c) (E13): 12 rows (ẋ), 12 + 6 + 3 columns
+/// (x = [η; ν], then τ, then the current v_c).
+pub type PlantJacobian = SMatrix<f64, 12, 21>;
+
+/// The 12×21 zero matrix, as a constant (`zeros()` fills it element by element).
+const ZERO_JACOBIAN: PlantJacobian = PlantJacobian::from_array_storage(ArrayStorage([[0.0; 12]; 21]));
 
 /// Splitting and joining x = [η; ν].
 pub trait StateParts {
