@@ -40,9 +40,16 @@ fn main() {
         &Vector6::new(0.3, -0.1, 0.2, 0.05, -0.04, 0.1),
     );
     let tau = Vector6::new(20.0, -5.0, 8.0, 0.05, -0.05, 0.02);
-    let rhs_ns = median_ns(31, 20_000, || {
-        black_box(model.state_derivative(black_box(&x), black_box(&tau)).unwrap());
-    });
+    // The bare right-hand side at a new state every call, as a solver (and the
+    // model-exchange calls below) asks for it.
+    let bare_rhs = || {
+        let (model, tau, mut x) = (&model, &tau, x);
+        move || {
+            x.iter_mut().for_each(|v| *v += 1e-9);
+            black_box(model.state_derivative(black_box(&x), black_box(tau)).unwrap());
+        }
+    };
+    let rhs_ns = median_ns(31, 20_000, bare_rhs());
 
     // Evaluations per 0.1 s step and allocations per step, from the in-process model.
     let mut plant = Instance::<RovPlant>::new(Logger::silent());
@@ -111,12 +118,9 @@ fn main() {
     let mut states = [0.0; 12];
     states.copy_from_slice(x.as_slice());
     let mut derivatives = [0.0; 12];
-    let rhs = || {
-        black_box(model.state_derivative(black_box(&x), black_box(&tau)).unwrap());
-    };
     let (rhs_me_ns, derivatives_ns, derivatives_ratio) = paired_ns(
         31,
-        (20_000, rhs),
+        (20_000, bare_rhs()),
         (20_000, || unsafe {
             // A new state every call, as a solver gives: every component moves.
             states.iter_mut().for_each(|x| *x += 1e-9);
@@ -133,7 +137,7 @@ fn main() {
     let mut column = [0.0; 12];
     let (rhs_jacobian_ns, jacobian_ns, jacobian_ratio) = paired_ns(
         31,
-        (20_000, rhs),
+        (20_000, bare_rhs()),
         (2_000, || {
             // A new point every time, as a master linearising along a trajectory asks.
             states.iter_mut().for_each(|x| *x += 1e-9);

@@ -394,8 +394,9 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// Forms the model's Jacobian at the current point unless it is formed already; a
-    /// non-finite entry is refused, naming its output and known.
+    /// Forms the model's Jacobian at the current point unless it is formed already. Its
+    /// entries are not checked here: every derivative read from it is (a non-finite
+    /// entry makes every answer that uses it non-finite, a zero seed included).
     fn ensure_jacobian(&mut self) -> FmiResult<()> {
         if self.jacobian_current {
             return Ok(());
@@ -409,17 +410,6 @@ impl<M: Model> Instance<M> {
         model
             .jacobian(&def.ports, &self.values, time, &mut Jacobian::new(index, &mut self.jacobian))
             .map_err(|why| error(format!("at t = {time}: {why}")))?;
-        if !self.jacobian.iter().all(|x| x.is_finite()) {
-            let at = self.jacobian.iter().position(|x| !x.is_finite()).expect("one is not finite");
-            let rows = index.unknowns.len();
-            let name = |vr: u32| &def.info.variables[vr as usize].name;
-            return Err(error(format!(
-                "at t = {time}: d {} / d {} is {}",
-                name(index.unknowns[at % rows]),
-                name(index.knowns[at / rows]),
-                self.jacobian[at]
-            )));
-        }
         self.jacobian_current = true;
         Ok(())
     }
@@ -778,7 +768,8 @@ impl<M: Model> Slave for Instance<M> {
     fn set_continuous_states(&mut self, x: &[f64]) -> FmiResult {
         self.model_exchange(&[ContinuousTimeMode], "fmi2SetContinuousStates")?;
         self.states_length(x.len(), "x")?;
-        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+        if !all_finite(x) {
+            let i = x.iter().position(|v| !v.is_finite()).expect("one is not finite");
             let name = &self.def.info.variables[self.def.info.states[i] as usize].name;
             return Err(error(format!("state {name} must be finite, got {}", x[i])));
         }
@@ -905,7 +896,8 @@ impl<M: Model> Slave for Instance<M> {
         for &vr in unknown {
             index.row(vr).ok_or_else(|| refused(vr, "a Real output or state derivative"))?;
         }
-        if let Some(i) = seed.iter().position(|x| !x.is_finite()) {
+        if !all_finite(seed) {
+            let i = seed.iter().position(|x| !x.is_finite()).expect("one is not finite");
             return Err(error(format!("dvKnown[{i}] must be finite, got {}", seed[i])));
         }
         self.ensure_model()?;
@@ -913,18 +905,30 @@ impl<M: Model> Slave for Instance<M> {
             self.ensure_jacobian()?;
             // Column-major: the column of known k starts at column(k) · (number of unknowns).
             let rows = index.unknowns.len();
-            for (o, &u) in out.iter_mut().zip(unknown) {
-                let row = index.row(u).expect("checked above");
-                *o = known
-                    .iter()
-                    .zip(seed)
-                    .map(|(&k, &s)| self.jacobian[index.column(k).expect("checked above") * rows + row] * s)
-                    .sum();
+            let column = |k: u32| {
+                let start = index.column(k).expect("checked above") * rows;
+                &self.jacobian[start..start + rows]
+            };
+            if let ([k], [s]) = (known, seed) {
+                // One known at a time, as a master building the Jacobian asks.
+                let column = column(*k);
+                for (o, &u) in out.iter_mut().zip(unknown) {
+                    *o = column[index.row(u).expect("checked above")] * s;
+                }
+            } else {
+                out.fill(0.0);
+                for (&k, &s) in known.iter().zip(seed) {
+                    let column = column(k);
+                    for (o, &u) in out.iter_mut().zip(unknown) {
+                        *o += column[index.row(u).expect("checked above")] * s;
+                    }
+                }
             }
         } else {
             self.seeded_derivative(unknown, known, seed, out)?;
         }
-        if let Some(i) = out.iter().position(|x| !x.is_finite()) {
+        if !all_finite(out) {
+            let i = out.iter().position(|x| !x.is_finite()).expect("one is not finite");
             let name = &info.variables[unknown[i] as usize].name;
             return Err(error(format!(
                 "derivative of {name} at t = {} is {} for this seed",
@@ -1061,6 +1065,11 @@ fn build_model<M: Model>(def: &Definition<M>, values: &Values, start_time: f64) 
         }
     }
     M::initialize(&def.ports, values, start_time)
+}
+
+/// Whether every value is finite, in one branch-free pass (the common case is yes).
+fn all_finite(values: &[f64]) -> bool {
+    values.iter().fold(true, |ok, x| ok & x.is_finite())
 }
 
 /// Refuses the first non-finite value among `vrs`, naming its variable.

@@ -98,8 +98,10 @@ impl<'a> Jacobian<'a> {
         );
         let n = self.index.unknowns.len();
         for (j, column) in columns.enumerate() {
-            for (i, row) in rows.clone().enumerate() {
-                self.data[column * n + row] = block[(i, j)];
+            let start = column * n + rows.start;
+            let target = &mut self.data[start..start + rows.len()];
+            for (entry, &value) in target.iter_mut().zip(block.column(j).iter()) {
+                *entry = value;
             }
         }
     }

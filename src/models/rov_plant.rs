@@ -141,25 +141,8 @@ impl Model for RovPlant {
     /// are the states themselves. τ and τ_d enter E2 as their sum, so they share columns.
     fn jacobian(&self, p: &Ports, values: &Values, _time: f64, j: &mut Jacobian<'_>) -> Result<(), String> {
         let (tau, v_c) = (values.vec6(p.tau) + values.vec6(p.tau_d), values.vec3(p.v_c));
-        let (_, a18) =
+        let (_, a) =
             self.vehicle.state_jacobian_in_current(&self.state, &tau, &v_c).map_err(|e| e.to_string())?;
-        let mut a = nalgebra::SMatrix::<f64, 12, 21>::zeros();
-        a.fixed_view_mut::<12, 18>(0, 0).copy_from(&a18);
-        for k in 0..3 {
-            let d_v_c = nalgebra::Vector3::from_fn(|i, _| if i == k { 1.0 } else { 0.0 });
-            let (_, d) = self
-                .vehicle
-                .state_derivative_directional_in_current(
-                    &self.state,
-                    &tau,
-                    &v_c,
-                    &PlantState::zeros(),
-                    &nalgebra::Vector6::zeros(),
-                    &d_v_c,
-                )
-                .map_err(|e| e.to_string())?;
-            a.set_column(18 + k, &d);
-        }
         let identity = Matrix6::identity();
         j.set(p.eta, p.eta, &identity);
         j.set(p.nu, p.nu, &identity);
