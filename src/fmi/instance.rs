@@ -221,6 +221,12 @@ fn error(message: impl Into<String>) -> FmiError {
     FmiError::new(Status::Error, message)
 }
 
+/// [`error`] on a path a correct master never takes.
+#[cold]
+fn cold_error(message: String) -> FmiError {
+    error(message)
+}
+
 impl<M: Model> Instance<M> {
     /// A co-simulation instance.
     pub fn new(logger: Logger) -> Self {
@@ -255,26 +261,38 @@ impl<M: Model> Instance<M> {
         self.model.as_ref()
     }
 
+    // The checks every call starts with are inlined; their messages are formed out of line
+    // (#[cold]), so that a call that passes pays for the comparisons alone.
+    #[inline]
     fn require(&self, allowed: &[State], function: &str) -> FmiResult<()> {
         if allowed.contains(&self.state) {
             Ok(())
         } else {
-            Err(error(format!(
-                "{function} is not allowed in state {:?} (allowed in {allowed:?})",
-                self.state
-            )))
+            Err(self.not_allowed(allowed, function))
         }
     }
 
+    #[cold]
+    fn not_allowed(&self, allowed: &[State], function: &str) -> FmiError {
+        error(format!("{function} is not allowed in state {:?} (allowed in {allowed:?})", self.state))
+    }
+
+    #[inline]
     fn require_type(&self, fmu_type: FmuType, function: &str) -> FmiResult<()> {
         if self.fmu_type == fmu_type {
             Ok(())
         } else {
-            Err(error(format!("{function} needs a {fmu_type:?} instance, this one is {:?}", self.fmu_type)))
+            Err(self.wrong_type(fmu_type, function))
         }
     }
 
+    #[cold]
+    fn wrong_type(&self, fmu_type: FmuType, function: &str) -> FmiError {
+        error(format!("{function} needs a {fmu_type:?} instance, this one is {:?}", self.fmu_type))
+    }
+
     /// The checks every model-exchange function starts with.
+    #[inline]
     fn model_exchange(&self, allowed: &[State], function: &str) -> FmiResult<()> {
         self.require_type(FmuType::ModelExchange, function)?;
         self.require(allowed, function)?;
@@ -283,15 +301,17 @@ impl<M: Model> Instance<M> {
     }
 
     /// A state-sized argument must have the declared length.
+    #[inline]
     fn states_length(&self, n: usize, what: &str) -> FmiResult<()> {
         let nx = self.def.info.states.len();
         if n == nx {
             Ok(())
         } else {
-            Err(error(format!("{what} has {n} elements, this FMU has {nx} continuous states")))
+            Err(cold_error(format!("{what} has {n} elements, this FMU has {nx} continuous states")))
         }
     }
 
+    #[inline]
     fn trace(&self, message: impl FnOnce() -> String) {
         if self.logger.is_enabled(Category::Calls) {
             self.logger.log(Status::Ok, Category::Calls, &message());
@@ -351,13 +371,20 @@ impl<M: Model> Instance<M> {
     }
 
     /// Builds the model from the parameters if that has not happened yet.
+    #[inline]
     fn ensure_model(&mut self) -> FmiResult<&mut M> {
         if self.model.is_none() {
-            let model = build_model(self.def, &self.values, self.start_time)
-                .map_err(|why| error(format!("invalid parameters: {why}")))?;
-            self.model = Some(model);
+            self.build()?;
         }
         Ok(self.model.as_mut().expect("model was just created"))
+    }
+
+    #[cold]
+    fn build(&mut self) -> FmiResult<()> {
+        let model = build_model(self.def, &self.values, self.start_time)
+            .map_err(|why| error(format!("invalid parameters: {why}")))?;
+        self.model = Some(model);
+        Ok(())
     }
 
     /// Brings the outputs up to date with the state and inputs; a non-finite result is
