@@ -158,14 +158,6 @@ impl<T: Real> Jacobian<T> {
         let euler_rates = T::mat3_vec(&self.t, &omega);
         let (phi_dot, theta_dot) = (euler_rates[0], euler_rates[1]);
         let r_dot = self.r * smtrx(&omega);
-        let (dt_dphi, dt_dtheta) = self.rate_transform_partials();
-        let t_dot = dt_dphi * phi_dot + dt_dtheta * theta_dot;
-        stack(T::mat3_vec(&r_dot, &upper(w)), T::mat3_vec(&t_dot, &lower(w)))
-    }
-
-    /// E1: (∂T/∂φ, ∂T/∂θ), the entries of T(φ, θ) differentiated (T does not depend on ψ).
-    #[inline(always)]
-    fn rate_transform_partials(&self) -> (Matrix3<T>, Matrix3<T>) {
         let EulerTrig { sphi, cphi, sth, cth, .. } = self.trig;
         let tth = sth.quot(cth);
         let sec2 = T::one().quot(cth * cth);
@@ -192,36 +184,44 @@ impl<T: Real> Jacobian<T> {
             sphi * sth * sec2,
             cphi * sth * sec2,
         );
-        (dt_dphi, dt_dtheta)
+        let t_dot = dt_dphi * phi_dot + dt_dtheta * theta_dot;
+        stack(T::mat3_vec(&r_dot, &upper(w)), T::mat3_vec(&t_dot, &lower(w)))
     }
 }
 
 impl Jacobian<f64> {
     /// E13: ∂(J(η)ν)/∂Θ, the attitude columns of ∂η̇/∂x (η̇ = J(η)ν does not depend on the
-    /// position). ∂R/∂Θₖ = R S(aₖ) with aₖ = T⁻¹eₖ the k-th column of T⁻¹ (ω = T⁻¹Θ̇ and
-    /// Ṙ = R S(ω)), so ∂(Rν₁)/∂Θ = [R (aₖ × ν₁)]ₖ; ∂(Tν₂)/∂Θ =
-    /// [∂T/∂φ ν₂, ∂T/∂θ ν₂, 0].
+    /// position), given η̇₁ = Rν₁.
+    ///
+    /// ∂R/∂Θₖ = R S(aₖ) with aₖ = T⁻¹eₖ the k-th column of T⁻¹ (ω = T⁻¹Θ̇ and Ṙ = R S(ω)):
+    /// ∂(Rν₁)/∂φ = R (e₁ × ν₁), ∂(Rν₁)/∂θ = R (a_θ × ν₁) with a_θ = [0, cφ, −sφ], and
+    /// ∂(Rν₁)/∂ψ = e₃ × Rν₁. With u = cφ q − sφ r and w = sφ q + cφ r,
+    /// Tν₂ = [p + tθ w, u, w/cθ], so ∂(Tν₂)/∂φ = [tθ u, −w, u/cθ],
+    /// ∂(Tν₂)/∂θ = [w/cθ², 0, tθ w/cθ] and ∂(Tν₂)/∂ψ = 0.
     #[inline(always)]
-    pub fn attitude_partials(&self, nu: &Vector6<f64>) -> SMatrix<f64, 6, 3> {
-        let (nu1, omega) = (upper(nu), lower(nu));
-        let axes_cross_nu1: [Vector3<f64>; 3] = std::array::from_fn(|k| {
-            let a = self.t_inv.fixed_view::<3, 1>(0, k);
-            Vector3::new(a[0], a[1], a[2]).cross(&nu1)
-        });
-        let d_linear = self.r * Matrix3::from_columns(&axes_cross_nu1);
-        let (dt_dphi, dt_dtheta) = self.rate_transform_partials();
-        let d_angular = [dt_dphi * omega, dt_dtheta * omega, Vector3::zeros()];
-        SMatrix::from_columns(&std::array::from_fn::<_, 3, _>(|k| {
-            let top = d_linear.fixed_view::<3, 1>(0, k);
-            stack(Vector3::new(top[0], top[1], top[2]), d_angular[k])
-        }))
+    pub fn attitude_partials(&self, nu: &Vector6<f64>, eta_dot_linear: &Vector3<f64>) -> SMatrix<f64, 6, 3> {
+        let EulerTrig { sphi, cphi, sth, cth, .. } = self.trig;
+        let (nu1, q, r) = (upper(nu), nu[4], nu[5]);
+        let a_theta = Vector3::new(0.0, cphi, -sphi);
+        let d_phi = self.r * Vector3::x().cross(&nu1);
+        let d_theta = self.r * a_theta.cross(&nu1);
+        let d_psi = Vector3::z().cross(eta_dot_linear);
+        let (u, w) = (cphi * q - sphi * r, sphi * q + cphi * r);
+        let sec = 1.0 / cth;
+        let tth = sth * sec;
+        SMatrix::from_columns(&[
+            stack(d_phi, Vector3::new(tth * u, -w, u * sec)),
+            stack(d_theta, Vector3::new(w * sec * sec, 0.0, tth * w * sec)),
+            stack(d_psi, Vector3::zeros()),
+        ])
     }
 
     /// E13: ∂(Rᵀ(Θ) v)/∂Θ = S(Rᵀv) T⁻¹ for a vector v fixed in {n} (∂Rᵀ/∂Θₖ = −S(aₖ) Rᵀ,
     /// so the k-th column is −aₖ × Rᵀv), given `body` = Rᵀv.
     #[inline(always)]
     pub fn body_vector_attitude_partials(&self, body: &Vector3<f64>) -> Matrix3<f64> {
-        smtrx(body) * self.t_inv
+        let axis = |k: usize| Vector3::new(self.t_inv[(0, k)], self.t_inv[(1, k)], self.t_inv[(2, k)]);
+        Matrix3::from_columns(&[body.cross(&axis(0)), body.cross(&axis(1)), body.cross(&axis(2))])
     }
 }
 

@@ -3,7 +3,7 @@
 //! products rather than by building the 6×6 matrix: same equations, a third of the work.
 //! The state-dependent terms are generic over the scalar ([`Real`]); parameters are f64.
 
-use nalgebra::{Matrix3, Matrix6, Matrix6x3, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, Matrix6x2, Vector3, Vector6};
 
 use super::kinematics::{lower, stack, upper};
 use super::scalar::Real;
@@ -133,6 +133,20 @@ pub fn coriolis_jacobian(m: &Matrix6<f64>, nu: &Vector6<f64>) -> Matrix6<f64> {
     Matrix6::from_columns(&columns)
 }
 
+/// E13: [`coriolis_jacobian`] at a velocity ν = [v; 0] with no angular part (the current in
+/// {b}), where [[S(ν₂), 0], [S(ν₁), S(ν₂)]] M = [[0, 0], [S(v), 0]] M: column k is
+/// C(ν)eₖ + [0; v × δa], δa the upper half of the k-th column of M.
+#[inline(always)]
+pub fn coriolis_jacobian_linear(m: &Matrix6<f64>, v: &Vector3<f64>) -> Matrix6<f64> {
+    let c = m2c(m, &stack(*v, Vector3::zeros()));
+    let columns: [Vector6<f64>; 6] = std::array::from_fn(|k| {
+        let da = Vector3::new(m[(0, k)], m[(1, k)], m[(2, k)]);
+        let c_e_nu = v.cross(&da);
+        Vector6::from_fn(|i, _| c[(i, k)] + if i < 3 { 0.0 } else { c_e_nu[i - 3] })
+    });
+    Matrix6::from_columns(&columns)
+}
+
 /// E13 (E5 differentiated): the diagonal of ∂(D(ν)ν)/∂ν, D_L + 2 D_Q ∘ |ν| (the slope of
 /// D_Q,ᵢ|νᵢ|νᵢ is 2 D_Q,ᵢ|νᵢ|, 0 at νᵢ = 0).
 #[inline(always)]
@@ -140,10 +154,10 @@ pub fn damping_jacobian(d_lin: &Vector6<f64>, d_quad: &Vector6<f64>, nu: &Vector
     Vector6::from_fn(|i, _| 2.0 * d_quad[i] * nu[i].abs() + d_lin[i])
 }
 
-/// E13 (E6 differentiated): ∂g/∂(φ, θ, ψ). E6 is g(η) = −[(W − B) d; (W r_g − B r_b) × d]
-/// with d = Rᵀe₃ = [−sθ, cθ sφ, cθ cφ] the downward direction in {b}, so
-/// ∂g/∂Θₖ = −[(W − B) ∂d/∂Θₖ; (W r_g − B r_b) × ∂d/∂Θₖ], with
-/// ∂d/∂φ = [0, cθ cφ, −cθ sφ], ∂d/∂θ = [−cθ, −sθ sφ, −sθ cφ] and ∂d/∂ψ = 0.
+/// E13 (E6 differentiated): ∂g/∂(φ, θ); g does not depend on ψ. E6 is
+/// g(η) = −[(W − B) d; (W r_g − B r_b) × d] with d = Rᵀe₃ = [−sθ, cθ sφ, cθ cφ] the
+/// downward direction in {b}, so ∂g/∂Θₖ = −[(W − B) ∂d/∂Θₖ; (W r_g − B r_b) × ∂d/∂Θₖ] with
+/// ∂d/∂φ = [0, cθ cφ, −cθ sφ] and ∂d/∂θ = [−cθ, −sθ sφ, −sθ cφ].
 #[inline(always)]
 pub fn gvect_attitude_jacobian(
     weight: f64,
@@ -152,14 +166,14 @@ pub fn gvect_attitude_jacobian(
     (sphi, cphi): (f64, f64),
     r_g: &Vector3<f64>,
     r_b: &Vector3<f64>,
-) -> Matrix6x3<f64> {
+) -> Matrix6x2<f64> {
     // −[(W − B) δd; c × δd] = [(B − W) δd; δd × c], c = W r_g − B r_b.
     let lever = r_g * weight - r_b * buoyancy;
     let column = |dd: Vector3<f64>| stack(dd * (buoyancy - weight), dd.cross(&lever));
-    let mut dg = Matrix6x3::zeros();
-    dg.set_column(0, &column(Vector3::new(0.0, cth * cphi, -cth * sphi)));
-    dg.set_column(1, &column(Vector3::new(-cth, -sth * sphi, -sth * cphi)));
-    dg
+    Matrix6x2::from_columns(&[
+        column(Vector3::new(0.0, cth * cphi, -cth * sphi)),
+        column(Vector3::new(-cth, -sth * sphi, -sth * cphi)),
+    ])
 }
 
 #[cfg(test)]

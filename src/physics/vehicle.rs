@@ -3,10 +3,10 @@
 
 use nalgebra::{ArrayStorage, Matrix3, Matrix6, Matrix6x3, SMatrix, SVector, Vector3, Vector6};
 
-use super::kinematics::{lower, stack, Jacobian, PitchSingularity};
+use super::kinematics::{lower, stack, upper, Jacobian, PitchSingularity};
 use super::kinetics::{
-    coriolis_force, coriolis_jacobian, damping_force, damping_jacobian, gvect, gvect_attitude_jacobian,
-    gvect_sin_cos, rigid_body_mass_matrix, smtrx, symmetrize,
+    coriolis_force, coriolis_jacobian, coriolis_jacobian_linear, damping_force, damping_jacobian, gvect,
+    gvect_attitude_jacobian, gvect_sin_cos, rigid_body_mass_matrix, smtrx, symmetrize,
 };
 use super::scalar::{join, split, Real};
 
@@ -366,15 +366,16 @@ impl VehicleModel {
     /// ∂η̇/∂v_c = 0. The rest, with F the internal force of E9 (ν̇ = M⁻¹(τ − F)) and the
     /// current in {b}, v_b = Rᵀv_c:
     ///
-    ///     ∂η̇/∂Θ   = [R (aₖ × ν₁); ∂T/∂Θₖ ν₂]ₖ              (Jacobian::attitude_partials)
+    ///     ∂η̇/∂Θ   = [R (aₖ × ν₁); ∂T/∂Θₖ ν₂]ₖ, aₖ = T⁻¹eₖ     (Jacobian::attitude_partials)
     ///     ∂ν̇/∂ν   = −M⁻¹ ∂F/∂ν                             (Self::internal_force_jacobian)
     ///     ∂ν̇/∂v_b = −∂ν̇/∂ν₁ − [S(ω); 0]
     ///     ∂ν̇/∂v_c = ∂ν̇/∂v_b Rᵀ
     ///     ∂ν̇/∂Θ   = −M⁻¹ ∂g/∂Θ + ∂ν̇/∂v_b S(v_b) T⁻¹
     ///
-    /// ∂ν̇/∂v_b follows from ν_r = ν − [v_b; 0]: the added mass, C_A and D see v_b as −ν₁,
-    /// and what is left, ∂F/∂ν₁ + ∂F/∂v_b = ∂(C_RB(ν)ν)/∂ν₁ + M_A[:, 1..3] S(ω), is
-    /// M[:, 1..3] S(ω) (docs/model.md E13), which M⁻¹ takes to [S(ω); 0].
+    /// The current enters F through ν_r = ν − [v_b; 0], where C_A and D see it as −ν₁, and
+    /// through M_A ν̇_c, so ∂F/∂ν₁ + ∂F/∂v_b = ∂(C_RB(ν)ν)/∂ν₁ + M_A[:, 1..3] S(ω); C_RB's
+    /// part is M_RB[:, 1..3] S(ω), the sum M[:, 1..3] S(ω), and M⁻¹ takes it to [S(ω); 0]
+    /// (docs/model.md E13). With ∂g/∂ψ = 0 the ψ column of ∂ν̇/∂Θ is 0 in still water.
     pub fn state_jacobian_in_current(
         &self,
         x: &PlantState,
@@ -388,7 +389,7 @@ impl VehicleModel {
         let mut jacobian = ZERO_JACOBIAN;
 
         // η̇ = J(η)ν (E1).
-        jacobian.fixed_view_mut::<6, 3>(0, 3).copy_from(&j.attitude_partials(&nu));
+        jacobian.fixed_view_mut::<6, 3>(0, 3).copy_from(&j.attitude_partials(&nu, &upper(&eta_dot)));
         jacobian.fixed_view_mut::<3, 3>(0, 6).copy_from(&j.r);
         jacobian.fixed_view_mut::<3, 3>(3, 9).copy_from(&j.t);
 
@@ -398,7 +399,7 @@ impl VehicleModel {
         let d_force = self.internal_force_jacobian(&nu, current_body.as_ref());
         jacobian.fixed_view_mut::<6, 6>(6, 6).gemm(-1.0, m_inv, &d_force, 0.0);
         jacobian.fixed_view_mut::<6, 6>(6, 12).copy_from(m_inv);
-        // g(η) depends on φ and θ alone (E6).
+        // g(η) depends on φ and θ alone (E6); ∂ν̇/∂ψ comes from the current alone.
         let ((sphi, cphi), (sth, cth)) = j.roll_pitch_sin_cos();
         let d_restoring = gvect_attitude_jacobian(
             self.weight,
@@ -408,8 +409,8 @@ impl VehicleModel {
             &self.r_g,
             &self.r_b,
         );
-        jacobian.fixed_view_mut::<6, 2>(6, 3).gemm(-1.0, m_inv, &d_restoring.fixed_columns::<2>(0), 0.0);
-        // The current in {b}.
+        jacobian.fixed_view_mut::<6, 2>(6, 3).gemm(-1.0, m_inv, &d_restoring, 0.0);
+        // The current in {b}: ∂ν̇/∂v_b, then through v_b = Rᵀv_c and v_b(Θ).
         let s_omega = smtrx(&lower(&nu));
         let d_current_body =
             Matrix6x3::from_fn(|i, k| -jacobian[(6 + i, 6 + k)] - if i < 3 { s_omega[(i, k)] } else { 0.0 });
@@ -429,26 +430,30 @@ impl VehicleModel {
     ///     ∂F/∂ν = ∂(C_RB(ν)ν)/∂ν + ∂(C_A(ν_r)ν_r)/∂ν_r + diag(D_L + 2 D_Q ∘ |ν_r|)
     ///             − M_A [[0, S(v_b)], [0, 0]]
     ///
-    /// In still water (E2, ν_r = ν) this is ∂(C(ν)ν)/∂ν + diag(D_L + 2 D_Q ∘ |ν|) with C from
-    /// the full M, as E2 evaluates it.
+    /// ∂(C(ν)ν)/∂ν is linear in ν and in M, so the two Coriolis terms are
+    /// ∂(C(ν)ν)/∂ν (C from the full M, as in still water) less ∂(C_A(ν)ν)/∂ν at ν = [v_b; 0].
+    /// In still water (E2, ν_r = ν) ∂F/∂ν = ∂(C(ν)ν)/∂ν + diag(D_L + 2 D_Q ∘ |ν|).
     #[inline(always)]
     fn internal_force_jacobian(
         &self,
         nu: &Vector6<f64>,
         current_body: Option<&Vector3<f64>>,
     ) -> Matrix6<f64> {
-        let damping =
-            |nu_r: &Vector6<f64>| damping_jacobian(&self.linear_damping, &self.quadratic_damping, nu_r);
-        let Some(v_b) = current_body else {
-            return coriolis_jacobian(&self.mass_matrix, nu) + Matrix6::from_diagonal(&damping(nu));
+        let mut d_force = coriolis_jacobian(&self.mass_matrix, nu);
+        let nu_r = match current_body {
+            None => *nu,
+            Some(v_b) => {
+                d_force -= coriolis_jacobian_linear(&self.added_mass, v_b);
+                let added_mass_linear = Matrix6x3::from_fn(|i, k| self.added_mass[(i, k)]);
+                let mut d_omega = d_force.fixed_columns_mut::<3>(3);
+                d_omega -= added_mass_linear * smtrx(v_b);
+                nu - stack(*v_b, Vector3::zeros())
+            }
         };
-        let nu_r = nu - stack(*v_b, Vector3::zeros());
-        let mut d_force = coriolis_jacobian(&self.rigid_body_mass, nu)
-            + coriolis_jacobian(&self.added_mass, &nu_r)
-            + Matrix6::from_diagonal(&damping(&nu_r));
-        let added_mass_linear = Matrix6x3::from_fn(|i, k| self.added_mass[(i, k)]);
-        let mut d_omega = d_force.fixed_columns_mut::<3>(3);
-        d_omega -= added_mass_linear * smtrx(v_b);
+        let d_damping = damping_jacobian(&self.linear_damping, &self.quadratic_damping, &nu_r);
+        for i in 0..6 {
+            d_force[(i, i)] += d_damping[i];
+        }
         d_force
     }
 
