@@ -197,6 +197,9 @@ pub struct Instance<M: Model> {
     /// belongs to the current state, inputs and time.
     jacobian: Vec<f64>,
     jacobian_current: bool,
+    /// The last unknowns of fmi2GetDirectionalDerivative that passed the checks, with
+    /// their rows in the Jacobian.
+    unknown_rows: (Vec<u32>, Vec<usize>),
 }
 
 /// A reference list that passed the checks for one kind of call, and what it touches.
@@ -253,6 +256,7 @@ impl<M: Model> Instance<M> {
             scratch: (Values::zeros(def.info.variables.len()), Values::zeros(def.info.variables.len())),
             jacobian: Vec::new(),
             jacobian_current: false,
+            unknown_rows: Default::default(),
         }
     }
 
@@ -920,8 +924,13 @@ impl<M: Model> Slave for Instance<M> {
         for &vr in known {
             index.column(vr).ok_or_else(|| refused(vr, "a Real input or a continuous state"))?;
         }
-        for &vr in unknown {
-            index.row(vr).ok_or_else(|| refused(vr, "a Real output or state derivative"))?;
+        // A master asks for the same unknowns column after column: their rows are kept.
+        if self.unknown_rows.0 != unknown {
+            let rows: Vec<usize> = unknown
+                .iter()
+                .map(|&vr| index.row(vr).ok_or_else(|| refused(vr, "a Real output or state derivative")))
+                .collect::<FmiResult<_>>()?;
+            self.unknown_rows = (unknown.to_vec(), rows);
         }
         if !all_finite(seed) {
             let i = seed.iter().position(|x| !x.is_finite()).expect("one is not finite");
@@ -931,23 +940,24 @@ impl<M: Model> Slave for Instance<M> {
         if M::JACOBIAN {
             self.ensure_jacobian()?;
             // Column-major: the column of known k starts at column(k) · (number of unknowns).
-            let rows = index.unknowns.len();
+            let height = index.unknowns.len();
             let column = |k: u32| {
-                let start = index.column(k).expect("checked above") * rows;
-                &self.jacobian[start..start + rows]
+                let start = index.column(k).expect("checked above") * height;
+                &self.jacobian[start..start + height]
             };
+            let rows = &self.unknown_rows.1;
             if let ([k], [s]) = (known, seed) {
                 // One known at a time, as a master building the Jacobian asks.
                 let column = column(*k);
-                for (o, &u) in out.iter_mut().zip(unknown) {
-                    *o = column[index.row(u).expect("checked above")] * s;
+                for (o, &row) in out.iter_mut().zip(rows) {
+                    *o = column[row] * s;
                 }
             } else {
                 out.fill(0.0);
                 for (&k, &s) in known.iter().zip(seed) {
                     let column = column(k);
-                    for (o, &u) in out.iter_mut().zip(unknown) {
-                        *o += column[index.row(u).expect("checked above")] * s;
+                    for (o, &row) in out.iter_mut().zip(rows) {
+                        *o += column[row] * s;
                     }
                 }
             }
