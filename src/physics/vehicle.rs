@@ -366,11 +366,13 @@ impl VehicleModel {
     /// ∂η̇/∂v_c = 0. The rest, with F the internal force of E9 (ν̇ = M⁻¹(τ − F)) and the
     /// current in {b}, v_b = Rᵀv_c:
     ///
-    ///     ∂η̇/∂Θ   = [R (aₖ × ν₁); ∂T/∂Θₖ ν₂]ₖ, aₖ = T⁻¹eₖ     (Jacobian::attitude_partials)
-    ///     ∂ν̇/∂ν   = −M⁻¹ ∂F/∂ν                             (Self::internal_force_jacobian)
-    ///     ∂ν̇/∂v_b = −∂ν̇/∂ν₁ − [S(ω); 0]
-    ///     ∂ν̇/∂v_c = ∂ν̇/∂v_b Rᵀ
-    ///     ∂ν̇/∂Θ   = −M⁻¹ ∂g/∂Θ + ∂ν̇/∂v_b S(v_b) T⁻¹
+    /// ```text
+    /// ∂η̇/∂Θ   = [R (aₖ × ν₁); ∂T/∂Θₖ ν₂]ₖ, aₖ = T⁻¹eₖ     (Jacobian::attitude_partials)
+    /// ∂ν̇/∂ν   = −M⁻¹ ∂F/∂ν                             (Self::internal_force_jacobian)
+    /// ∂ν̇/∂v_b = −∂ν̇/∂ν₁ − [S(ω); 0]
+    /// ∂ν̇/∂v_c = ∂ν̇/∂v_b Rᵀ
+    /// ∂ν̇/∂Θ   = −M⁻¹ ∂g/∂Θ + ∂ν̇/∂v_b S(v_b) T⁻¹
+    /// ```
     ///
     /// The current enters F through ν_r = ν − [v_b; 0], where C_A and D see it as −ν₁, and
     /// through M_A ν̇_c, so ∂F/∂ν₁ + ∂F/∂v_b = ∂(C_RB(ν)ν)/∂ν₁ + M_A[:, 1..3] S(ω); C_RB's
@@ -427,8 +429,10 @@ impl VehicleModel {
     /// F = C_RB(ν)ν + C_A(ν_r)ν_r + D(ν_r)ν_r + g(η) − M_A ν̇_c, given the current in {b},
     /// v_b = Rᵀ v_c (`None` in still water). With ν̇_c = [−ω × v_b; 0] = [S(v_b) ω; 0]:
     ///
-    ///     ∂F/∂ν = ∂(C_RB(ν)ν)/∂ν + ∂(C_A(ν_r)ν_r)/∂ν_r + diag(D_L + 2 D_Q ∘ |ν_r|)
-    ///             − M_A [[0, S(v_b)], [0, 0]]
+    /// ```text
+    /// ∂F/∂ν = ∂(C_RB(ν)ν)/∂ν + ∂(C_A(ν_r)ν_r)/∂ν_r + diag(D_L + 2 D_Q ∘ |ν_r|)
+    ///         − M_A [[0, S(v_b)], [0, 0]]
+    /// ```
     ///
     /// ∂(C(ν)ν)/∂ν is linear in ν and in M, so the two Coriolis terms are
     /// ∂(C(ν)ν)/∂ν (C from the full M, as in still water) less ∂(C_A(ν)ν)/∂ν at ν = [v_b; 0].
