@@ -118,7 +118,9 @@ pub trait Model: Sized + Send + Clone + 'static {
     /// Writes every output at `time` from the state and the current inputs.
     fn evaluate(&self, ports: &Self::Ports, values: &mut Values, time: f64) -> Result<(), String>;
 
-    /// Writes the outputs declared on demand ([`TableBuilder::on_demand`]).
+    /// Writes the outputs declared on demand ([`TableBuilder::on_demand`]), from the state,
+    /// inputs and parameters: the shell may call it before [`Model::evaluate`] has written
+    /// the other outputs (fmi2GetDerivatives needs only these).
     fn evaluate_on_demand(
         &self,
         _ports: &Self::Ports,
