@@ -9,7 +9,7 @@ use super::jacobian::Jacobian;
 use super::logger::{Category, Logger};
 use super::model::{definition, Definition, EventUpdate, Model, Values};
 use super::serialization::{self, SavedInstance};
-use super::variables::{BaseType, Causality, ModelInfo};
+use super::variables::{BaseType, Causality, ModelInfo, Runs};
 use super::{FmiError, FmiResult, Status};
 
 /// The states of FMI 2.0 co-simulation (standard, section 4.2.4) and model exchange
@@ -402,7 +402,7 @@ impl<M: Model> Instance<M> {
         let model = self.model.as_ref().expect("ensured above");
         model
             .evaluate(&def.ports, &mut self.values, time)
-            .and_then(|()| finite(&def.info, &self.values, &def.info.outputs))
+            .and_then(|()| finite(&def.info, &self.values, &def.info.output_runs))
             .map_err(|why| error(format!("cannot evaluate outputs at t = {time}: {why}")))?;
         self.outputs_current = true;
         Ok(())
@@ -419,7 +419,7 @@ impl<M: Model> Instance<M> {
         let model = self.model.as_ref().expect("ensured above");
         model
             .evaluate_on_demand(&def.ports, &mut self.values, time)
-            .and_then(|()| finite(&def.info, &self.values, &def.info.on_demand_outputs))
+            .and_then(|()| finite(&def.info, &self.values, &def.info.on_demand_runs))
             .map_err(|why| error(format!("cannot evaluate outputs at t = {time}: {why}")))?;
         self.on_demand_current = true;
         Ok(())
@@ -759,7 +759,7 @@ impl<M: Model> Slave for Instance<M> {
                 let model = self.model.as_ref().expect("stepped above");
                 model
                     .evaluate(&def.ports, &mut self.values, end)
-                    .and_then(|()| finite(&def.info, &self.values, &def.info.outputs))
+                    .and_then(|()| finite(&def.info, &self.values, &def.info.output_runs))
                     .map(|()| self.outputs_current = true)
             } else {
                 Ok(())
@@ -821,9 +821,11 @@ impl<M: Model> Slave for Instance<M> {
         self.model_exchange(&[EventMode, ContinuousTimeMode, Terminated, Error], "fmi2GetDerivatives")?;
         self.states_length(dx.len(), "derivatives")?;
         self.ensure_on_demand_outputs()?;
-        let store = self.values.as_slice();
-        for (d, &vr) in dx.iter_mut().zip(&self.def.info.derivatives) {
-            *d = store[vr as usize];
+        let mut rest = dx;
+        for run in self.def.info.derivative_runs.slices(self.values.as_slice()) {
+            let (head, tail) = rest.split_at_mut(run.len());
+            head.copy_from_slice(run);
+            rest = tail;
         }
         Ok(Status::Ok)
     }
@@ -1105,16 +1107,25 @@ fn build_model<M: Model>(def: &Definition<M>, values: &Values, start_time: f64) 
 }
 
 /// Whether every value is finite, in one branch-free pass (the common case is yes).
+#[inline]
 fn all_finite(values: &[f64]) -> bool {
     values.iter().fold(true, |ok, x| ok & x.is_finite())
 }
 
-/// Refuses the first non-finite value among `vrs`, naming its variable.
-fn finite(info: &ModelInfo, values: &Values, vrs: &[u32]) -> Result<(), String> {
+/// Refuses the first non-finite value among the runs of value references, naming its
+/// variable.
+#[inline]
+fn finite(info: &ModelInfo, values: &Values, runs: &Runs) -> Result<(), String> {
     let store = values.as_slice();
-    if vrs.iter().fold(true, |ok, &vr| ok & store[vr as usize].is_finite()) {
-        return Ok(());
+    if runs.slices(store).fold(true, |ok, run| ok & all_finite(run)) {
+        Ok(())
+    } else {
+        Err(not_finite(info, store, runs))
     }
-    let vr = *vrs.iter().find(|&&vr| !store[vr as usize].is_finite()).expect("one is not finite");
-    Err(format!("{} (value reference {vr}) is {}", info.variables[vr as usize].name, store[vr as usize]))
+}
+
+#[cold]
+fn not_finite(info: &ModelInfo, store: &[f64], runs: &Runs) -> String {
+    let vr = runs.vrs().find(|&vr| !store[vr].is_finite()).expect("one is not finite");
+    format!("{} (value reference {vr}) is {}", info.variables[vr].name, store[vr])
 }

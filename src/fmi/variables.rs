@@ -550,6 +550,36 @@ impl Access {
     }
 }
 
+/// Value references in runs of consecutive ones, in their given order, so that a pass over
+/// the values works on contiguous slices (the ports of a table are contiguous).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Runs(Vec<Range<usize>>);
+
+impl Runs {
+    pub fn of(vrs: &[u32]) -> Self {
+        let mut runs: Vec<Range<usize>> = Vec::new();
+        for &vr in vrs {
+            let vr = vr as usize;
+            match runs.last_mut() {
+                Some(run) if run.end == vr => run.end += 1,
+                _ => runs.push(vr..vr + 1),
+            }
+        }
+        Self(runs)
+    }
+
+    /// The value references, in order.
+    pub fn vrs(&self) -> impl Iterator<Item = usize> + '_ {
+        self.0.iter().flat_map(|run| run.clone())
+    }
+
+    /// The values of each run, in order.
+    #[inline]
+    pub fn slices<'a>(&'a self, store: &'a [f64]) -> impl Iterator<Item = &'a [f64]> + 'a {
+        self.0.iter().map(move |run| &store[run.clone()])
+    }
+}
+
 /// The model description's DefaultExperiment.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DefaultExperiment {
@@ -572,6 +602,10 @@ pub struct ModelInfo {
     /// Outputs written by `Model::evaluate`, and by `Model::evaluate_on_demand`.
     pub outputs: Vec<u32>,
     pub on_demand_outputs: Vec<u32>,
+    /// The same, and the state derivatives, as runs of consecutive value references.
+    pub output_runs: Runs,
+    pub on_demand_runs: Runs,
+    pub derivative_runs: Runs,
     /// Whether any variable is an input (then the outputs after a step wait for them).
     pub has_inputs: bool,
     /// Model Exchange: the continuous states and their derivatives, pairwise, in the order
@@ -611,17 +645,22 @@ impl ModelInfo {
                 .collect()
         };
         let states: Vec<u32> = pairs.iter().map(|&(state, _)| state).collect();
+        let derivatives: Vec<u32> = pairs.iter().map(|&(_, derivative)| derivative).collect();
+        let (outputs, on_demand_outputs) = (outputs_where(false), outputs_where(true));
         let mut info = Self {
             model_name: name,
             model_identifier: name,
             description,
             access: variables.iter().map(Access::of).collect(),
-            outputs: outputs_where(false),
-            on_demand_outputs: outputs_where(true),
+            output_runs: Runs::of(&outputs),
+            on_demand_runs: Runs::of(&on_demand_outputs),
+            derivative_runs: Runs::of(&derivatives),
+            outputs,
+            on_demand_outputs,
             has_inputs: variables.iter().any(|v| v.causality == Causality::Input),
             derivative_index: DerivativeIndex::new(&variables, &states),
             states,
-            derivatives: pairs.iter().map(|&(_, derivative)| derivative).collect(),
+            derivatives,
             event_indicators,
             directional_derivatives,
             variables,

@@ -163,7 +163,7 @@ impl Model for RovPlant {
     /// Any finite state: a solver may try one at the pitch singularity, and the derivatives
     /// there are refused (fmi2GetDerivatives returns fmi2Error naming it).
     fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
-        self.state = PlantState::from_column_slice(x);
+        self.state.as_mut_slice().copy_from_slice(x);
         Ok(())
     }
 

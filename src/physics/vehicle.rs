@@ -239,7 +239,7 @@ impl VehicleModel {
     /// x = [η; ν], in any scalar type: `f64` ([`Self::state_derivative`]) or `Dual64`
     /// ([`Self::state_derivative_directional`]). `None` is still water: E2 exactly, with
     /// the operations of E2 (so results without a current do not change by a bit).
-    #[inline]
+    #[inline(always)]
     pub fn state_derivative_generic<T: Real>(
         &self,
         state: &SVector<T, 12>,
@@ -291,7 +291,7 @@ impl VehicleModel {
 
     /// E1 + E9: ẋ = f(x, τ, v_c) in the current `v_c` (m/s, {n}, constant in {n}); a zero
     /// current is E2 exactly ([`Self::state_derivative`], bit for bit).
-    #[inline]
+    #[inline(always)]
     pub fn state_derivative_in_current(
         &self,
         state: &PlantState,
