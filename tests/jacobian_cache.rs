@@ -123,3 +123,25 @@ fn co_simulation_derivatives_follow_the_steps() {
     plant.set_fmu_state(saved.as_ref()).unwrap();
     check_point(&mut plant, &tau, &Vector6::zeros(), &v_c);
 }
+
+/// The index has a row per Real output and a column per Real input and state, and a block
+/// lands where its ports are.
+#[test]
+fn blocks_land_on_their_ports() {
+    use nalgebra::Matrix6x3;
+    use rov_fmu::fmi::Jacobian;
+    let (info, p) = (RovPlant::info(), RovPlant::ports());
+    let index = &info.derivative_index;
+    // η, ν, ν̇, η̇ (six each); η, ν (the states), τ, τ_d (six each) and v_c (three).
+    assert_eq!((index.unknowns.len(), index.knowns.len()), (24, 27));
+    let mut store = vec![0.0; index.len()];
+    let block = Matrix6x3::from_fn(|i, k| (10 * i + k + 1) as f64);
+    Jacobian::new(index, &mut store).set(p.nu_dot, p.v_c, &block);
+    for i in 0..6 {
+        for k in 0..3 {
+            let (row, column) = (index.row(p.nu_dot.0 + i).unwrap(), index.column(p.v_c.0 + k).unwrap());
+            assert_eq!(store[column * 24 + row], block[(i as usize, k as usize)]);
+        }
+    }
+    assert_eq!(store.iter().filter(|&&x| x != 0.0).count(), 18, "nothing else is written");
+}

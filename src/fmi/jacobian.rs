@@ -90,7 +90,8 @@ impl<'a> Jacobian<'a> {
         known: impl Port,
         block: &Matrix<f64, R, C, S>,
     ) {
-        let (rows, columns) = (self.rows_of(output.vrs()), self.columns_of(known.vrs()));
+        let rows = span(|vr| self.index.row(vr), output.vrs(), "Real outputs");
+        let columns = span(|vr| self.index.column(vr), known.vrs(), "Real inputs or continuous states");
         assert_eq!(
             (rows.len(), columns.len()),
             block.shape(),
@@ -105,32 +106,13 @@ impl<'a> Jacobian<'a> {
             }
         }
     }
+}
 
-    /// The entry at row `i`, column `j` (tests and diagnostics).
-    pub fn get(&self, i: usize, j: usize) -> f64 {
-        self.data[j * self.index.unknowns.len() + i]
-    }
-
-    /// Ports are contiguous in value references, and so in rows and columns.
-    fn rows_of(&self, vrs: Range<u32>) -> Range<usize> {
-        let first = self.index.row(vrs.start).expect("a Jacobian row block must start at a Real output");
-        let range = first..first + vrs.len();
-        assert_eq!(
-            self.index.row(vrs.end - 1),
-            Some(range.end - 1),
-            "a Jacobian row block must be Real outputs"
-        );
-        range
-    }
-
-    fn columns_of(&self, vrs: Range<u32>) -> Range<usize> {
-        let first = self.index.column(vrs.start).expect("a Jacobian column block must start at a known");
-        let range = first..first + vrs.len();
-        assert_eq!(
-            self.index.column(vrs.end - 1),
-            Some(range.end - 1),
-            "a Jacobian column block must be inputs or states"
-        );
-        range
+/// The rows (or the columns) of a port's block: ports are contiguous in value references,
+/// and so in rows and columns. A port that is not all on `what` is a bug in the model.
+fn span(place: impl Fn(u32) -> Option<usize>, vrs: Range<u32>, what: &str) -> Range<usize> {
+    match place(vrs.start).map(|first| first..first + vrs.len()) {
+        Some(range) if place(vrs.end - 1) == Some(range.end - 1) => range,
+        _ => panic!("a Jacobian block must lie on {what}"),
     }
 }
