@@ -123,7 +123,8 @@ impl Subject {
             })
         };
         let real = |v: &rov_fmu::fmi::variables::Variable| matches!(v.kind, Kind::Real { .. });
-        let output = find(&|v| v.causality == Causality::Output && !v.on_demand).expect("an output");
+        let output =
+            find(&|v| v.causality == Causality::Output && v.derivative_of.is_none()).expect("an output");
         let input = find(&|v| v.causality == Causality::Input);
         let settable = match input {
             Some((vr, n)) => (vr, n, true),

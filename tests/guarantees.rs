@@ -44,7 +44,8 @@ fn read_outputs_checked(raw: &Raw, context: &str) -> Option<Vec<f64>> {
         ERROR => {
             let log = raw.take_log();
             assert!(
-                log.iter().any(|m| m.contains("cannot evaluate outputs")),
+                log.iter().any(|m| m.contains("cannot evaluate outputs")
+                    || m.contains("cannot evaluate the derivatives")),
                 "{context}: fmi2Error without a reason: {log:?}"
             );
             None

@@ -167,7 +167,7 @@ struct Snapshot<M: Model> {
     start_time: f64,
     stop_time: Option<f64>,
     outputs_current: bool,
-    on_demand_current: bool,
+    derivatives_current: bool,
 }
 
 /// One FMU instance of model `M`.
@@ -184,8 +184,10 @@ pub struct Instance<M: Model> {
     stop_time: Option<f64>,
     /// Whether the outputs in `values` belong to the current state and inputs.
     outputs_current: bool,
-    /// The same for the outputs the model computes only when they are read.
-    on_demand_current: bool,
+    /// The same for the state-derivative outputs, which the model computes only when
+    /// they are read ([`Model::derivatives`]), and their buffer.
+    derivatives_current: bool,
+    x_dot: Vec<f64>,
     last_step_status: Status,
     /// Reference lists that passed [`Instance::check_references`] recently: masters pass
     /// the same few lists every step, so a repeat costs one comparison.
@@ -215,7 +217,7 @@ struct CheckedReferences {
 struct Touches {
     parameter: bool,
     output: bool,
-    on_demand: bool,
+    derivative: bool,
     /// Variables with bounds or enumeration items, whose values must be checked.
     constrained: bool,
 }
@@ -249,7 +251,8 @@ impl<M: Model> Instance<M> {
             start_time: 0.0,
             stop_time: None,
             outputs_current: false,
-            on_demand_current: false,
+            derivatives_current: false,
+            x_dot: vec![0.0; def.info.states.len()],
             last_step_status: Status::Ok,
             checked: Default::default(),
             next_checked: 0,
@@ -296,7 +299,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// The checks every model-exchange function starts with.
-    #[inline]
+    #[inline(always)]
     fn model_exchange(&self, allowed: &[State], function: &str) -> FmiResult<()> {
         self.require_type(FmuType::ModelExchange, function)?;
         self.require(allowed, function)?;
@@ -343,8 +346,8 @@ impl<M: Model> Instance<M> {
                 return Err(self.reference_error(vr, base));
             }
             touches.parameter |= access.causality == Causality::Parameter;
-            touches.output |= access.causality == Causality::Output && !access.on_demand;
-            touches.on_demand |= access.on_demand;
+            touches.output |= access.causality == Causality::Output && !access.derivative;
+            touches.derivative |= access.derivative;
             touches.constrained |= access.constrained;
         }
         let slot = &mut self.checked[self.next_checked];
@@ -410,19 +413,35 @@ impl<M: Model> Instance<M> {
 
     /// Brings the on-demand outputs up to date. They come from the state and inputs, not
     /// from the other outputs, so a solver reading the derivatives pays for nothing else.
-    fn ensure_on_demand_outputs(&mut self) -> FmiResult<()> {
-        if self.on_demand_current {
+    /// Brings the state-derivative outputs in `values` up to date, for fmi2GetReal.
+    fn ensure_derivative_outputs(&mut self) -> FmiResult<()> {
+        if self.derivatives_current {
             return Ok(());
         }
+        let mut x_dot = std::mem::take(&mut self.x_dot);
+        let evaluated = self.evaluate_derivatives(&mut x_dot);
+        if evaluated.is_ok() {
+            let store = self.values.as_mut_slice();
+            for (&vr, &value) in self.def.info.derivatives.iter().zip(&x_dot) {
+                store[vr as usize] = value;
+            }
+            self.derivatives_current = true;
+        }
+        self.x_dot = x_dot;
+        evaluated
+    }
+
+    /// [`Model::derivatives`] into `x_dot`, which must be finite.
+    #[inline(always)]
+    fn evaluate_derivatives(&mut self, x_dot: &mut [f64]) -> FmiResult<()> {
         self.ensure_model()?;
         let (def, time) = (self.def, self.time);
         let model = self.model.as_ref().expect("ensured above");
-        model
-            .evaluate_on_demand(&def.ports, &mut self.values, time)
-            .and_then(|()| finite(&def.info, &self.values, &def.info.on_demand_runs))
-            .map_err(|why| error(format!("cannot evaluate outputs at t = {time}: {why}")))?;
-        self.on_demand_current = true;
-        Ok(())
+        match model.derivatives(&def.ports, &self.values, time, x_dot) {
+            Ok(()) if all_finite(x_dot) => Ok(()),
+            Ok(()) => Err(not_finite_derivative(&def.info, x_dot, time)),
+            Err(why) => Err(cold_error(format!("cannot evaluate the derivatives at t = {time}: {why}"))),
+        }
     }
 
     /// Forms the model's Jacobian at the current point unless it is formed already. Its
@@ -481,7 +500,7 @@ impl<M: Model> Instance<M> {
     /// Inputs, parameters or the state changed: every output must be evaluated again.
     fn outputs_stale(&mut self) {
         self.outputs_current = false;
-        self.on_demand_current = false;
+        self.derivatives_current = false;
         self.jacobian_current = false;
     }
 
@@ -518,8 +537,8 @@ impl<M: Model> Instance<M> {
         if touches.output {
             self.ensure_outputs()?;
         }
-        if touches.on_demand {
-            self.ensure_on_demand_outputs()?;
+        if touches.derivative {
+            self.ensure_derivative_outputs()?;
         }
         Ok(())
     }
@@ -541,7 +560,7 @@ impl<M: Model> Instance<M> {
             start_time: self.start_time,
             stop_time: self.stop_time,
             outputs_current: self.outputs_current,
-            on_demand_current: self.on_demand_current,
+            derivatives_current: self.derivatives_current,
         }
     }
 }
@@ -820,13 +839,7 @@ impl<M: Model> Slave for Instance<M> {
     fn get_derivatives(&mut self, dx: &mut [f64]) -> FmiResult {
         self.model_exchange(&[EventMode, ContinuousTimeMode, Terminated, Error], "fmi2GetDerivatives")?;
         self.states_length(dx.len(), "derivatives")?;
-        self.ensure_on_demand_outputs()?;
-        let mut rest = dx;
-        for run in self.def.info.derivative_runs.slices(self.values.as_slice()) {
-            let (head, tail) = rest.split_at_mut(run.len());
-            head.copy_from_slice(run);
-            rest = tail;
-        }
+        self.evaluate_derivatives(dx)?;
         Ok(Status::Ok)
     }
 
@@ -1016,7 +1029,7 @@ impl<M: Model> Slave for Instance<M> {
             values: s.values.as_slice().to_vec(),
             model: s.model.as_ref().map(|m| m.save_state()),
             outputs_current: s.outputs_current,
-            on_demand_current: s.on_demand_current,
+            derivatives_current: s.derivatives_current,
             model_exchange: s.fmu_type == FmuType::ModelExchange,
         };
         Ok(serialization::to_bytes(&self.def.info.guid, &saved))
@@ -1057,7 +1070,7 @@ impl<M: Model> Slave for Instance<M> {
             start_time: saved.start_time,
             stop_time: saved.stop_time,
             outputs_current: saved.outputs_current,
-            on_demand_current: saved.on_demand_current,
+            derivatives_current: saved.derivatives_current,
         }))
     }
 
@@ -1082,7 +1095,7 @@ impl<M: Model> Slave for Instance<M> {
         self.start_time = s.start_time;
         self.stop_time = s.stop_time;
         self.outputs_current = s.outputs_current;
-        self.on_demand_current = s.on_demand_current;
+        self.derivatives_current = s.derivatives_current;
         self.jacobian_current = false;
         // A saved state was taken between steps: the last step it reports is the one
         // that ended in that state (a discarded one leaves the instance in StepFailed).
@@ -1106,10 +1119,15 @@ fn build_model<M: Model>(def: &Definition<M>, values: &Values, start_time: f64) 
     M::initialize(&def.ports, values, start_time)
 }
 
-/// Whether every value is finite, in one branch-free pass (the common case is yes).
+/// Whether every value is finite, in one branch-free pass of integer operations (the
+/// common case is yes). A value is not finite exactly when its exponent bits are all
+/// ones; adding one to the exponent then carries into the sign bit.
 #[inline]
 fn all_finite(values: &[f64]) -> bool {
-    values.iter().fold(true, |ok, x| ok & x.is_finite())
+    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+    const EXPONENT_ONE: u64 = 1 << 52;
+    let carries = values.iter().fold(0, |any, x| any | ((x.to_bits() & EXPONENT) + EXPONENT_ONE));
+    carries >> 63 == 0
 }
 
 /// Refuses the first non-finite value among the runs of value references, naming its
@@ -1125,7 +1143,44 @@ fn finite(info: &ModelInfo, values: &Values, runs: &Runs) -> Result<(), String> 
 }
 
 #[cold]
+fn not_finite_derivative(info: &ModelInfo, x_dot: &[f64], time: f64) -> FmiError {
+    let i = x_dot.iter().position(|v| !v.is_finite()).expect("one is not finite");
+    let vr = info.derivatives[i];
+    error(format!(
+        "cannot evaluate the derivatives at t = {time}: {} (value reference {vr}) is {}",
+        info.variables[vr as usize].name, x_dot[i]
+    ))
+}
+
+#[cold]
 fn not_finite(info: &ModelInfo, store: &[f64], runs: &Runs) -> String {
     let vr = runs.vrs().find(|&vr| !store[vr].is_finite()).expect("one is not finite");
     format!("{} (value reference {vr}) is {}", info.variables[vr].name, store[vr])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::all_finite;
+
+    #[test]
+    fn all_finite_tells_every_class_of_value() {
+        let finite = [0.0, -0.0, 1.0, -1.5e300, f64::MAX, f64::MIN, f64::MIN_POSITIVE, 4.9e-324, -4.9e-324];
+        assert!(all_finite(&finite));
+        assert!(all_finite(&[]));
+        let not_finite = [
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            -f64::NAN,
+            f64::from_bits(0x7ff0_0000_0000_0001), // a signalling NaN
+            f64::from_bits(u64::MAX),
+        ];
+        for bad in not_finite {
+            for at in 0..finite.len() {
+                let mut values = finite.to_vec();
+                values.insert(at, bad);
+                assert!(!all_finite(&values), "{bad:e} at {at} of {values:?}");
+            }
+        }
+    }
 }

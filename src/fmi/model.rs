@@ -118,14 +118,17 @@ pub trait Model: Sized + Send + Clone + 'static {
     /// Writes every output at `time` from the state and the current inputs.
     fn evaluate(&self, ports: &Self::Ports, values: &mut Values, time: f64) -> Result<(), String>;
 
-    /// Writes the outputs declared on demand ([`TableBuilder::on_demand`]), from the state,
-    /// inputs and parameters: the shell may call it before [`Model::evaluate`] has written
-    /// the other outputs (fmi2GetDerivatives needs only these).
-    fn evaluate_on_demand(
+    /// Model Exchange: writes the time derivatives of the continuous states into `x_dot`,
+    /// in the order of the state vector ([`TableBuilder::states`]), from the state, inputs
+    /// and parameters alone: the shell calls it without [`Model::evaluate`]. It answers
+    /// fmi2GetDerivatives straight into the master's array, and fmi2GetReal of the
+    /// derivative variables through the store.
+    fn derivatives(
         &self,
         _ports: &Self::Ports,
-        _values: &mut Values,
+        _values: &Values,
         _time: f64,
+        _x_dot: &mut [f64],
     ) -> Result<(), String> {
         Ok(())
     }

@@ -22,7 +22,7 @@ pub struct SavedInstance {
     /// The model's own state (see `Model::save_state`), if the model had been built.
     pub model: Option<Vec<f64>>,
     pub outputs_current: bool,
-    pub on_demand_current: bool,
+    pub derivatives_current: bool,
     /// Taken from a model-exchange instance (else co-simulation, as in states written
     /// before model exchange existed).
     pub model_exchange: bool,
@@ -38,7 +38,7 @@ pub fn to_bytes(guid: &str, s: &SavedInstance) -> Vec<u8> {
     out.push(s.state);
     let flags = s.model.is_some() as u8
         | (s.outputs_current as u8) << 1
-        | (s.on_demand_current as u8) << 2
+        | (s.derivatives_current as u8) << 2
         | (s.stop_time.is_some() as u8) << 3
         | (s.model_exchange as u8) << 4;
     out.push(flags);
@@ -138,7 +138,7 @@ pub fn from_bytes(guid: &str, n_values: usize, bytes: &[u8]) -> Result<SavedInst
         values,
         model: has_model.then_some(model),
         outputs_current: flags & 2 != 0,
-        on_demand_current: flags & 4 != 0,
+        derivatives_current: flags & 4 != 0,
         model_exchange: flags & 16 != 0,
     })
 }
@@ -156,7 +156,7 @@ mod tests {
             values: vec![1.0, -2.5, 3.25],
             model: Some(vec![0.1, 0.2]),
             outputs_current: true,
-            on_demand_current: false,
+            derivatives_current: false,
             model_exchange: true,
         }
     }

@@ -148,8 +148,6 @@ pub struct Variable {
     pub bounds: Bounds,
     /// Outputs only: the inputs this output depends on directly (value references).
     pub dependencies: Vec<u32>,
-    /// Outputs only: computed in `Model::evaluate_on_demand`, when read (not in the XML).
-    pub on_demand: bool,
     /// Model Exchange: the continuous state (value reference) this variable is the time
     /// derivative of.
     pub derivative_of: Option<u32>,
@@ -320,7 +318,6 @@ impl TableBuilder {
             start: Some(start),
             bounds,
             dependencies: Vec::new(),
-            on_demand: false,
             derivative_of: None,
             nominal: None,
         })
@@ -400,7 +397,6 @@ impl TableBuilder {
             start: Some(0.0),
             bounds: ANY,
             dependencies: Vec::new(),
-            on_demand: false,
             derivative_of: None,
             nominal: None,
         }))
@@ -447,7 +443,6 @@ impl TableBuilder {
             start: None,
             bounds: ANY,
             dependencies: Vec::new(),
-            on_demand: false,
             derivative_of: None,
             nominal: None,
         })
@@ -479,18 +474,9 @@ impl TableBuilder {
         }
     }
 
-    /// Marks outputs that the model writes in `Model::evaluate_on_demand` rather than in
-    /// `Model::evaluate`, because they cost work that most reads do not need.
-    pub fn on_demand(&mut self, outputs: &dyn Port) {
-        for vr in outputs.vrs() {
-            let v = &mut self.variables[vr as usize];
-            assert_eq!(v.causality, Causality::Output);
-            v.on_demand = true;
-        }
-    }
-
     /// Declares `derivatives` (outputs) as the time derivatives of the continuous states
     /// `states`, component by component, with the states' nominal values (Model Exchange).
+    /// `Model::derivatives` computes them, only when they are read.
     pub fn states(&mut self, states: &dyn Port, derivatives: &dyn Port, nominal: f64) {
         assert_eq!(states.vrs().len(), derivatives.vrs().len());
         for (state, derivative) in states.vrs().zip(derivatives.vrs()) {
@@ -518,8 +504,8 @@ pub struct Access {
     pub base: BaseType,
     pub causality: Causality,
     pub tunable: bool,
-    /// An output the model computes only when it is read.
-    pub on_demand: bool,
+    /// A state derivative: an output the model computes only when it is read.
+    pub derivative: bool,
     /// Declared with bounds or enumeration items, which a set must respect.
     pub constrained: bool,
 }
@@ -535,7 +521,7 @@ impl Access {
             base,
             causality: v.causality,
             tunable: v.variability == Variability::Tunable,
-            on_demand: v.on_demand,
+            derivative: v.derivative_of.is_some(),
             constrained: v.bounds != ANY || matches!(v.kind, Kind::Enumeration(_)),
         }
     }
@@ -599,13 +585,10 @@ pub struct ModelInfo {
     pub variables: Vec<Variable>,
     /// [`Access`] of each variable, by value reference.
     pub access: Vec<Access>,
-    /// Outputs written by `Model::evaluate`, and by `Model::evaluate_on_demand`.
+    /// Outputs written by `Model::evaluate` (every output but the state derivatives), and
+    /// the same as runs of consecutive value references.
     pub outputs: Vec<u32>,
-    pub on_demand_outputs: Vec<u32>,
-    /// The same, and the state derivatives, as runs of consecutive value references.
     pub output_runs: Runs,
-    pub on_demand_runs: Runs,
-    pub derivative_runs: Runs,
     /// Whether any variable is an input (then the outputs after a step wait for them).
     pub has_inputs: bool,
     /// Model Exchange: the continuous states and their derivatives, pairwise, in the order
@@ -637,26 +620,20 @@ impl ModelInfo {
         let mut pairs: Vec<(u32, u32)> =
             (0..).zip(&variables).filter_map(|(vr, v)| v.derivative_of.map(|state| (state, vr))).collect();
         pairs.sort_unstable();
-        let outputs_where = |on_demand: bool| -> Vec<u32> {
-            (0..)
-                .zip(&variables)
-                .filter(|(_, v)| v.causality == Causality::Output && v.on_demand == on_demand)
-                .map(|(vr, _)| vr)
-                .collect()
-        };
+        let outputs: Vec<u32> = (0..)
+            .zip(&variables)
+            .filter(|(_, v)| v.causality == Causality::Output && v.derivative_of.is_none())
+            .map(|(vr, _)| vr)
+            .collect();
         let states: Vec<u32> = pairs.iter().map(|&(state, _)| state).collect();
         let derivatives: Vec<u32> = pairs.iter().map(|&(_, derivative)| derivative).collect();
-        let (outputs, on_demand_outputs) = (outputs_where(false), outputs_where(true));
         let mut info = Self {
             model_name: name,
             model_identifier: name,
             description,
             access: variables.iter().map(Access::of).collect(),
             output_runs: Runs::of(&outputs),
-            on_demand_runs: Runs::of(&on_demand_outputs),
-            derivative_runs: Runs::of(&derivatives),
             outputs,
-            on_demand_outputs,
             has_inputs: variables.iter().any(|v| v.causality == Causality::Input),
             derivative_index: DerivativeIndex::new(&variables, &states),
             states,

@@ -97,10 +97,6 @@ impl Model for RovPlant {
         // Model exchange: the state is [η; ν] (nominals 1 m, 1 rad, 1 m/s, 1 rad/s).
         t.states(&p.eta, &p.eta_dot, 1.0);
         t.states(&p.nu, &p.nu_dot, 1.0);
-        // The derivatives cost a right-hand-side evaluation that a master reading η and ν
-        // does not need.
-        t.on_demand(&p.nu_dot);
-        t.on_demand(&p.eta_dot);
         p
     }
 
@@ -126,14 +122,14 @@ impl Model for RovPlant {
         Ok(())
     }
 
-    fn evaluate_on_demand(&self, p: &Ports, values: &mut Values, _time: f64) -> Result<(), String> {
+    /// E1 + E9: ẋ = [η̇; ν̇], the state's order.
+    fn derivatives(&self, p: &Ports, values: &Values, _time: f64, x_dot: &mut [f64]) -> Result<(), String> {
         let tau = values.vec6(p.tau) + values.vec6(p.tau_d);
-        let x_dot = self
+        let f = self
             .vehicle
             .state_derivative_in_current(&self.state, &tau, &values.vec3(p.v_c))
             .map_err(|e| e.to_string())?;
-        values.set_vec6(p.eta_dot, &x_dot.eta());
-        values.set_vec6(p.nu_dot, &x_dot.nu());
+        x_dot.copy_from_slice(f.as_slice());
         Ok(())
     }
 

@@ -104,7 +104,6 @@ impl Model for Thrusters {
         }
         for (x, x_dot) in p.lag_state.iter().zip(&p.lag_state_dot) {
             t.states(x, x_dot, 1.0);
-            t.on_demand(x_dot);
         }
         p
     }
@@ -154,15 +153,15 @@ impl Model for Thrusters {
         Ok(())
     }
 
-    fn evaluate_on_demand(&self, p: &Ports, values: &mut Values, _time: f64) -> Result<(), String> {
+    fn derivatives(&self, p: &Ports, values: &Values, _time: f64, x_dot: &mut [f64]) -> Result<(), String> {
         let command = self.allocate(&values.vec6(p.tau_cmd));
         let rates = self
             .state
             .iter()
             .zip(command.thrust.iter())
             .flat_map(|(x, &u)| self.lag.derivative(x, u).data.0[0]);
-        for (port, x_dot) in p.lag_state_dot.iter().zip(rates) {
-            values.set_real(*port, x_dot);
+        for (slot, rate) in x_dot.iter_mut().zip(rates) {
+            *slot = rate;
         }
         Ok(())
     }
