@@ -87,12 +87,18 @@ fn main() {
     }
     let mut t = 0.0;
     let mut k = 0u64;
-    let step_ns = median_ns(31, 200, || {
-        let status = unsafe { lib.fmi2DoStep(c, t, 0.1, 1) };
-        assert_eq!(status, 0);
-        k += 1;
-        t = k as f64 * 0.1;
-    });
+    // Paired with the bare right-hand side, so that the cost per evaluation compares
+    // across runs on a machine whose speed comes and goes.
+    let (rhs_step_ns, step_ns, step_ratio) = paired_ns(
+        31,
+        (20_000, bare_rhs()),
+        (200, || {
+            let status = unsafe { lib.fmi2DoStep(c, t, 0.1, 1) };
+            assert_eq!(status, 0);
+            k += 1;
+            t = k as f64 * 0.1;
+        }),
+    );
     unsafe { lib.fmi2FreeInstance(c) };
 
     // Model exchange: what a master's solver pays per right-hand side (set the state, get
@@ -161,14 +167,15 @@ fn main() {
     );
     unsafe { lib.fmi2FreeInstance(me) };
 
-    let ratio = step_ns / (evaluations * rhs_ns);
+    let ratio = step_ratio / evaluations;
     println!();
     println!("| measurement (median of 31 samples)               | value      |");
     println!("|---------------------------------------------------|------------|");
     println!("| right-hand side E1-E6, one evaluation             | {rhs_ns:>7.1} ns |");
     println!("| RovPlant fmi2DoStep, h = 0.1 s, default settings  | {:>7.2} us |", step_ns / 1000.0);
+    println!("|   right-hand side, alternating with it            | {rhs_step_ns:>7.1} ns |");
     println!("| right-hand-side evaluations per doStep            | {evaluations:>10.1} |");
-    println!("| doStep cost / (evaluations x right-hand side)     | {ratio:>10.2} |");
+    println!("| doStep / (evaluations x right-hand side), paired  | {ratio:>10.2} |");
     println!("| heap allocations per set + doStep + get           | {allocations:>10.1} |");
     println!("| ME: fmi2SetContinuousStates + fmi2GetDerivatives  | {derivatives_ns:>7.1} ns |");
     println!("|   right-hand side, alternating with it            | {rhs_me_ns:>7.1} ns |");
