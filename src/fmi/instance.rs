@@ -411,9 +411,9 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// Brings the on-demand outputs up to date. They come from the state and inputs, not
-    /// from the other outputs, so a solver reading the derivatives pays for nothing else.
-    /// Brings the state-derivative outputs in `values` up to date, for fmi2GetReal.
+    /// Brings the state-derivative outputs in `values` up to date, for fmi2GetReal. They
+    /// come from the state and inputs, not from the other outputs, so reading them costs
+    /// one evaluation of the derivatives and nothing else.
     fn ensure_derivative_outputs(&mut self) -> FmiResult<()> {
         if self.derivatives_current {
             return Ok(());
