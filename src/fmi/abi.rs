@@ -11,7 +11,7 @@ use std::any::Any;
 use std::collections::BTreeMap;
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::atomic::{AtomicPtr, Ordering};
+use std::sync::atomic::{AtomicPtr, AtomicUsize, Ordering};
 use std::sync::Mutex;
 
 use fmi_sys::fmi2 as sys;
@@ -111,8 +111,10 @@ struct Component {
     layout: Option<&'static Layout>,
 }
 
-/// A saved FMU state as the master holds it (`fmi2FMUstate`).
+/// A saved FMU state, held in [`SAVED_STATES`] under the handle the master holds
+/// (`fmi2FMUstate`), with the instance that made it (see [`owner_of`]).
 struct SavedState {
+    owner: usize,
     state: Box<dyn Any + Send>,
 }
 
@@ -137,14 +139,34 @@ fn slot(c: sys::fmi2Component) -> Option<&'static Slot> {
     SLOTS.get(offset / size)
 }
 
-/// Saved FMU states: address -> the instance (slot address) that made it. A pointer not
-/// here is refused before it is read; fmi2FreeInstance frees the states its instance
-/// made, as the standard asks of it ("frees all the allocated memory").
-static LIVE_STATES: Mutex<BTreeMap<usize, usize>> = Mutex::new(BTreeMap::new());
+/// Saved FMU states by handle. A handle is a token, never an address: it is never
+/// dereferenced, a handle not here is refused, and no handle is handed out twice, so a
+/// freed one stays refused for the life of the process (an address could come back from
+/// the allocator for another thread's new state). fmi2FreeInstance frees the states its
+/// instance made, as the standard asks of it ("frees all the allocated memory").
+static SAVED_STATES: Mutex<BTreeMap<usize, SavedState>> = Mutex::new(BTreeMap::new());
 
-fn live_states() -> std::sync::MutexGuard<'static, BTreeMap<usize, usize>> {
+/// The next FMU-state handle: odd multiples of 16 far above the null page, so that a
+/// handle looks like no small integer and no pointer this library returns elsewhere.
+static NEXT_STATE_HANDLE: AtomicUsize = AtomicUsize::new(0x5eed_0000_0010);
+
+fn saved_states() -> std::sync::MutexGuard<'static, BTreeMap<usize, SavedState>> {
     // A panic never happens while the lock is held, but do not let one poison the FMU.
-    LIVE_STATES.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+    SAVED_STATES.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+/// The identity of an instance for the states it made: the address of its model, which
+/// stays allocated until fmi2FreeInstance has freed those states. (Not the slot: after
+/// fmi2FreeInstance empties it, another thread's fmi2Instantiate may fill it at once.)
+fn owner_of(slave: &dyn Slave) -> usize {
+    slave as *const dyn Slave as *const () as usize
+}
+
+/// Keeps `state` of instance `owner`; its new handle.
+fn keep_state(owner: usize, state: Box<dyn Any + Send>) -> *mut std::ffi::c_void {
+    let handle = NEXT_STATE_HANDLE.fetch_add(32, Ordering::Relaxed);
+    saved_states().insert(handle, SavedState { owner, state });
+    handle as *mut std::ffi::c_void
 }
 
 const fn status(s: Status) -> sys::fmi2Status {
@@ -357,20 +379,16 @@ fn free_instance(c: usize) {
     if !component.is_null() {
         // SAFETY: taken out of its slot, so it came from Box::into_raw and is freed once.
         let component = unsafe { Box::from_raw(component) };
-        let states: Vec<usize> = {
-            let mut live = live_states();
+        let owner = owner_of(component.slave.as_ref());
+        let states: Vec<SavedState> = {
+            let mut saved = saved_states();
             let mine: Vec<usize> =
-                live.iter().filter(|(_, owner)| **owner == c as usize).map(|(state, _)| *state).collect();
-            mine.iter().for_each(|state| {
-                live.remove(state);
-            });
-            mine
+                saved.iter().filter(|(_, s)| s.owner == owner).map(|(handle, _)| *handle).collect();
+            mine.iter().filter_map(|handle| saved.remove(handle)).collect()
         };
+        // Dropped outside the lock: a model's drop must not hold up other instances.
         let _ = catch_unwind(AssertUnwindSafe(move || {
-            for state in states {
-                // SAFETY: registered and now unregistered: a live SavedState, freed once.
-                drop(unsafe { Box::from_raw(state as *mut SavedState) });
-            }
+            drop(states);
             drop(component)
         }));
     }
@@ -569,33 +587,27 @@ pub unsafe extern "C" fn fmi2SetString(
 // FMU state
 
 /// The bodies of the FMU-state functions, shared by fmi2*FMUstate and fmi3*FMUState: a
-/// saved state is a `SavedState` registered in [`LIVE_STATES`] with the instance (slot
-/// address) that made it.
+/// saved state is a `SavedState` in [`SAVED_STATES`] under its handle.
 mod fmu_state {
     use super::*;
 
     /// # Safety
     /// `state` must be null or point at storage for one state pointer.
-    pub(super) unsafe fn get(
-        s: &mut dyn Slave,
-        owner: usize,
-        state: *mut *mut std::ffi::c_void,
-    ) -> FmiResult {
+    pub(super) unsafe fn get(s: &mut dyn Slave, state: *mut *mut std::ffi::c_void) -> FmiResult {
         if state.is_null() {
             return Err(fail("FMUstate is a null pointer"));
         }
         let snapshot = s.get_fmu_state()?;
+        let owner = owner_of(s);
         // SAFETY: checked non-null; the master provides the storage.
-        let existing = unsafe { *state };
-        let mut live = live_states();
-        if !existing.is_null() && live.contains_key(&(existing as usize)) {
-            // The standard lets a master pass a previous state to be overwritten.
-            unsafe { (*(existing as *mut SavedState)).state = snapshot };
-        } else {
-            let saved = Box::into_raw(Box::new(SavedState { state: snapshot }));
-            live.insert(saved as usize, owner);
-            unsafe { *state = saved as *mut std::ffi::c_void };
+        let existing = unsafe { *state } as usize;
+        // The standard lets a master pass a previous state of the instance to be overwritten.
+        if let Some(previous) = saved_states().get_mut(&existing).filter(|p| p.owner == owner) {
+            previous.state = snapshot;
+            return Ok(Status::Ok);
         }
+        let handle = keep_state(owner, snapshot);
+        unsafe { *state = handle };
         Ok(Status::Ok)
     }
 
@@ -614,15 +626,14 @@ mod fmu_state {
         if state.is_null() {
             return Err(fail("FMUstate is a null pointer"));
         }
-        let saved = unsafe { *state };
-        if saved.is_null() {
+        let handle = unsafe { *state };
+        if handle.is_null() {
             return Ok(Status::Ok);
         }
-        if live_states().remove(&(saved as usize)).is_none() {
+        let Some(saved) = saved_states().remove(&(handle as usize)) else {
             return Err(fail("FMUstate is not a state returned by fmi2GetFMUstate or fmi3GetFMUState (or was freed already)"));
-        }
-        // SAFETY: it was registered, so it came from Box::into_raw and is freed once.
-        drop(unsafe { Box::from_raw(saved as *mut SavedState) });
+        };
+        drop(saved);
         unsafe { *state = std::ptr::null_mut() };
         Ok(Status::Ok)
     }
@@ -667,7 +678,6 @@ mod fmu_state {
     /// `bytes` must point at `size` readable bytes, `state` at storage for one state.
     pub(super) unsafe fn deserialize(
         s: &mut dyn Slave,
-        owner: usize,
         bytes: *const u8,
         size: usize,
         state: *mut *mut std::ffi::c_void,
@@ -677,9 +687,8 @@ mod fmu_state {
         }
         let input = unsafe { slice(bytes, size, "serializedState")? };
         let restored = s.deserialize_fmu_state(input)?;
-        let saved = Box::into_raw(Box::new(SavedState { state: restored }));
-        live_states().insert(saved as usize, owner);
-        unsafe { *state = saved as *mut std::ffi::c_void };
+        let handle = keep_state(owner_of(s), restored);
+        unsafe { *state = handle };
         Ok(Status::Ok)
     }
 }
@@ -691,7 +700,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     c: sys::fmi2Component,
     state: *mut sys::fmi2FMUstate,
 ) -> sys::fmi2Status {
-    with_instance(c, "fmi2GetFMUstate", |s| unsafe { fmu_state::get(s, c as usize, state) })
+    with_instance(c, "fmi2GetFMUstate", |s| unsafe { fmu_state::get(s, state) })
 }
 
 /// # Safety
@@ -722,14 +731,13 @@ fn with_saved_state<T>(
     state: *mut std::ffi::c_void,
     f: impl FnOnce(&SavedState) -> FmiResult<T>,
 ) -> FmiResult<T> {
-    let live = live_states();
-    if state.is_null() || !live.contains_key(&(state as usize)) {
+    let saved = saved_states();
+    let Some(found) = saved.get(&(state as usize)) else {
         return Err(fail(
             "FMUstate is not a state returned by fmi2GetFMUstate or fmi2DeSerializeFMUstate (or was freed)",
         ));
-    }
-    // SAFETY: registered, so a live SavedState, and it stays so while `live` is held.
-    f(unsafe { &*(state as *const SavedState) })
+    };
+    f(found)
 }
 
 /// # Safety
@@ -767,7 +775,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     state: *mut sys::fmi2FMUstate,
 ) -> sys::fmi2Status {
     with_instance(c, "fmi2DeSerializeFMUstate", |s| unsafe {
-        fmu_state::deserialize(s, c as usize, bytes as *const u8, size, state)
+        fmu_state::deserialize(s, bytes as *const u8, size, state)
     })
 }
 

@@ -213,11 +213,21 @@ impl<'a> Ctx<'a> {
                 assert_eq!(lib.fmi2Terminate(c), OK);
             }
             let mut saved = std::ptr::null_mut();
-            assert_eq!(lib.fmi2GetFMUstate(c, &mut saved), OK);
+            assert_eq!(lib.fmi2GetFMUstate(c, &mut saved), OK, "{phase:?}: {:?}", raw.take_log());
             let mut size = 0;
-            assert_eq!(lib.fmi2SerializedFMUstateSize(c, saved, &mut size), OK);
+            assert_eq!(
+                lib.fmi2SerializedFMUstateSize(c, saved, &mut size),
+                OK,
+                "{phase:?}: {:?}",
+                raw.take_log()
+            );
             let mut bytes = vec![0; size];
-            assert_eq!(lib.fmi2SerializeFMUstate(c, saved, bytes.as_mut_ptr(), size), OK);
+            assert_eq!(
+                lib.fmi2SerializeFMUstate(c, saved, bytes.as_mut_ptr(), size),
+                OK,
+                "{phase:?}: {:?}",
+                raw.take_log()
+            );
             raw.take_log();
             Some(Self { subject, raw, saved, bytes, time })
         }

@@ -587,7 +587,7 @@ pub unsafe extern "C" fn fmi3GetFMUState(
     instance: Instance,
     state: *mut sys3::fmi3FMUState,
 ) -> sys3::fmi3Status {
-    with_instance(instance, "fmi3GetFMUState", |s, _| unsafe { fmu_state::get(s, instance as usize, state) })
+    with_instance(instance, "fmi3GetFMUState", |s, _| unsafe { fmu_state::get(s, state) })
 }
 
 /// # Safety
@@ -646,7 +646,7 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     state: *mut sys3::fmi3FMUState,
 ) -> sys3::fmi3Status {
     with_instance(instance, "fmi3DeserializeFMUState", |s, _| unsafe {
-        fmu_state::deserialize(s, instance as usize, bytes, size, state)
+        fmu_state::deserialize(s, bytes, size, state)
     })
 }
 
