@@ -5,6 +5,8 @@
 //! median of those pairs (steadier than a ratio of two medians on a shared machine).
 //!
 //!     cargo bench --bench derivatives
+// Reference values from the platform's own libm, independent of rov_fmu::math.
+#![allow(clippy::disallowed_methods)]
 
 mod timing;
 use std::hint::black_box;

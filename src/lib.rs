@@ -15,6 +15,7 @@
 pub mod actuators;
 pub mod control;
 pub mod fmi;
+pub mod math;
 pub mod models;
 pub mod physics;
 pub mod sources;

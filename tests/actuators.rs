@@ -1,5 +1,7 @@
 //! The thrusters' allocation (docs/actuators.md E11, E12) and dynamics, and the current
 //! source (E10), against their definitions.
+// Reference values from the platform's own libm, independent of rov_fmu::math.
+#![allow(clippy::disallowed_methods)]
 
 use nalgebra::{Vector3, Vector6};
 use rand::{Rng, SeedableRng};

@@ -3,6 +3,8 @@
 //! the continuous states, a step, an FMU state put back) and check that each answer is
 //! the exact derivative at the new point, column by column, against the plant's own
 //! dual-number directional derivatives.
+// Reference values from the platform's own libm, independent of rov_fmu::math.
+#![allow(clippy::disallowed_methods)]
 
 use nalgebra::{SVector, Vector3, Vector6};
 use rov_fmu::fmi::{FmuType, Instance, Logger, Model, Slave};

@@ -1,4 +1,6 @@
 //! The physics checks of docs/model.md §7, run on RovPlant through the co-simulation layer.
+// Reference values from the platform's own libm, independent of rov_fmu::math.
+#![allow(clippy::disallowed_methods)]
 
 mod common;
 

@@ -111,6 +111,8 @@ pub fn mcsmc_directional(
 }
 
 #[cfg(test)]
+// Reference values from the platform's own libm, independent of crate::math.
+#[allow(clippy::disallowed_methods)]
 mod tests {
     use super::*;
     use crate::physics::{integrator, PlantState, StateParts, Vehicle};

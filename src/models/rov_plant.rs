@@ -5,6 +5,7 @@ use crate::fmi::{
     Bounds, DefaultExperiment, EnumRef, Enumeration, EventUpdate, Jacobian, Model, Port, RealRef,
     TableBuilder, Values, Vec3Ref, Vec6Ref, POSITIVE,
 };
+use crate::math;
 use crate::models::components::{units, BODY_ACCELERATION, BODY_FORCE, BODY_VELOCITY, POSE, POSE_RATE};
 use crate::models::vehicle_parameters::VehicleParameters;
 use crate::physics::integrator::{Integrator, Method, Settings};
@@ -172,13 +173,13 @@ impl Model for RovPlant {
         _time: f64,
         z: &mut [f64],
     ) -> Result<(), String> {
-        z[0] = self.state[4].cos() - PITCH_EVENT.cos();
+        z[0] = math::cos(self.state[4]) - math::cos(PITCH_EVENT);
         Ok(())
     }
 
     fn event(&mut self, _p: &Ports, _values: &Values, _time: f64) -> Result<EventUpdate, String> {
         let theta = self.state[4];
-        let terminate = (theta.cos() <= PITCH_EVENT.cos()).then(|| {
+        let terminate = (math::cos(theta) <= math::cos(PITCH_EVENT)).then(|| {
             format!(
                 "pitch θ = {:.3}° has reached ±{:.0}°; the Euler angles of E1 are singular at ±90°",
                 theta.to_degrees(),

@@ -2,6 +2,7 @@
 //! (docs/model.md §3, integration inside a communication step): inputs are held, sub-steps never exceed
 //! `max_step`, and the last sub-step lands exactly on t + h.
 
+use crate::math;
 use nalgebra::SVector;
 
 /// Which one-step method advances the state.
@@ -212,7 +213,7 @@ impl Integrator {
             if !norm.is_finite() {
                 return Err(StepFailure::NonFinite);
             }
-            let factor = if norm == 0.0 { 5.0 } else { (0.9 * norm.powf(-0.2)).clamp(0.2, 5.0) };
+            let factor = if norm == 0.0 { 5.0 } else { (0.9 * math::powf(norm, -0.2)).clamp(0.2, 5.0) };
             if norm <= 1.0 {
                 x = x_new;
                 k1 = k7;
@@ -239,6 +240,8 @@ impl Integrator {
 }
 
 #[cfg(test)]
+// Reference values from the platform's own libm, independent of crate::math.
+#[allow(clippy::disallowed_methods)]
 mod tests {
     use super::*;
     use nalgebra::Vector2;

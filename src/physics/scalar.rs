@@ -26,6 +26,7 @@ pub use num_dual::Dual64;
 use num_traits::{One, Zero};
 
 use super::kinematics::wrap_to_pi;
+use crate::math;
 
 /// A real number as the equations use it: `f64`, or `Dual64` for a value with its
 /// directional derivative. Model parameters stay `f64`; they enter through the mixed
@@ -79,7 +80,7 @@ impl Real for f64 {
     }
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
-        f64::sin_cos(self)
+        math::sin_cos(self)
     }
     #[inline(always)]
     fn quot(self, rhs: Self) -> Self {
@@ -133,7 +134,7 @@ impl Real for Dual64 {
     }
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
-        let (s, c) = self.re.sin_cos();
+        let (s, c) = math::sin_cos(self.re);
         (Dual64::new(s, self.eps * c), Dual64::new(c, -self.eps * s))
     }
     #[inline(always)]
@@ -205,8 +206,12 @@ mod tests {
         let (a, b) = (0.3712f64, -1.9031f64);
         let (da, db) = (Dual64::new(a, 0.7), Dual64::new(b, -0.2));
         assert_eq!(da.quot(db).re.to_bits(), (a / b).to_bits());
-        assert_eq!(Real::sin_cos(da).0.re.to_bits(), a.sin().to_bits());
-        assert_eq!(Real::sin_cos(da).1.re.to_bits(), a.cos().to_bits());
+        assert_eq!(Real::sin_cos(da).0.re.to_bits(), math::sin(a).to_bits());
+        assert_eq!(Real::sin_cos(da).1.re.to_bits(), math::cos(a).to_bits());
+        assert_eq!(
+            Real::sin_cos(da),
+            (Dual64::new(math::sin(a), 0.7 * math::cos(a)), Dual64::new(math::cos(a), -0.7 * math::sin(a)))
+        );
         let m = Matrix3::new(0.1, 0.2, -0.3, 1.0 / 3.0, 0.5, 0.6, -0.7, 0.8, 0.9);
         let v = Vector3::new(0.4, -1.0 / 7.0, 2.5);
         let dv = join(&v, &Vector3::new(1.0, 2.0, 3.0));

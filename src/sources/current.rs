@@ -1,6 +1,7 @@
 //! The ocean current as a source (docs/actuators.md E10): a velocity in NED of speed V in
 //! a fixed direction, V constant or a first-order Gauss–Markov process, seeded.
 
+use crate::math;
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -44,7 +45,7 @@ impl Current {
     /// E10: v_c = V [cos α cos β, cos α sin β, sin α] in NED.
     pub fn velocity(&self) -> Vector3<f64> {
         let (a, b) = (self.alpha, self.beta);
-        Vector3::new(a.cos() * b.cos(), a.cos() * b.sin(), a.sin()) * self.speed
+        Vector3::new(math::cos(a) * math::cos(b), math::cos(a) * math::sin(b), math::sin(a)) * self.speed
     }
 
     /// E10: V(t + h) = V̄ + e^{−μh} (V − V̄) + σ √((1 − e^{−2μh}) / (2μ)) n, n ~ N(0, 1):
@@ -57,9 +58,9 @@ impl Current {
         if !(h > 0.0) {
             return;
         }
-        let decay = (-p.mu * h).exp();
+        let decay = math::exp(-p.mu * h);
         // 1 − e^{−2μh} without cancellation when μh is small.
-        let spread = p.sigma * (-(-2.0 * p.mu * h).exp_m1() / (2.0 * p.mu)).sqrt();
+        let spread = p.sigma * (-math::exp_m1(-2.0 * p.mu * h) / (2.0 * p.mu)).sqrt();
         let next = self.mean_speed + decay * (self.speed - self.mean_speed) + spread * standard_normal(rng);
         self.speed = next.clamp(p.min, p.max);
     }
@@ -81,5 +82,5 @@ impl Current {
 fn standard_normal(rng: &mut ChaCha8Rng) -> f64 {
     let u1 = 1.0 - rng.random::<f64>();
     let u2 = rng.random::<f64>();
-    (-2.0 * u1.ln()).sqrt() * (2.0 * PI * u2).cos()
+    (-2.0 * math::ln(u1)).sqrt() * math::cos(2.0 * PI * u2)
 }

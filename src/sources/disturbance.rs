@@ -1,6 +1,7 @@
 //! The disturbance of the paper's eq. 20 as per-axis sinusoids (docs/model.md §5), with an
 //! optional seeded random part.
 
+use crate::math;
 use nalgebra::Vector6;
 use rand::{Rng, SeedableRng};
 use std::f64::consts::PI;
@@ -36,7 +37,7 @@ impl Disturbance {
 
     pub fn at(&self, t: f64) -> Vector6<f64> {
         let mut tau = Vector6::from_fn(|i, _| {
-            self.amplitude[i] * (self.omega[i] * t + self.phase[i]).sin() + self.offset[i]
+            self.amplitude[i] * math::sin(self.omega[i] * t + self.phase[i]) + self.offset[i]
         });
         if let Some(random) = &self.random {
             tau += random.at(t);
@@ -73,13 +74,15 @@ impl RandomPart {
     pub fn at(&self, t: f64) -> Vector6<f64> {
         let scale = (2.0 / Self::COMPONENTS as f64).sqrt();
         Vector6::from_fn(|i, _| {
-            let sum: f64 = self.components.iter().map(|c| (c[i].0 * t + c[i].1).sin()).sum();
+            let sum: f64 = self.components.iter().map(|c| math::sin(c[i].0 * t + c[i].1)).sum();
             self.std_dev[i] * scale * sum
         })
     }
 }
 
 #[cfg(test)]
+// Reference values from the platform's own libm, independent of crate::math.
+#[allow(clippy::disallowed_methods)]
 mod tests {
     use super::*;
 

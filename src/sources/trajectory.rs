@@ -3,6 +3,7 @@
 use nalgebra::Vector6;
 
 use crate::control::Reference;
+use crate::math;
 use crate::physics::wrap_to_pi;
 
 /// The paper's eq. 19, literally: a straight climb for t < 90 s, then a circle of radius
@@ -25,7 +26,7 @@ pub fn paper(t: f64) -> Reference {
     } else {
         let w = PI / 20.0;
         let phase = w * (t - PAPER_SWITCH_TIME) - FRAC_PI_2;
-        let (s, c) = phase.sin_cos();
+        let (s, c) = math::sin_cos(phase);
         r.eta_d[0] = 2.0 * s + 20.0;
         r.eta_d[1] = 2.0 * c + 20.0;
         r.eta_d_dot[0] = 2.0 * w * c;
@@ -87,7 +88,7 @@ impl Helix {
 
     pub fn at(&self, t: f64) -> Reference {
         let w = std::f64::consts::TAU / self.period;
-        let (s, c) = (w * t + self.phase).sin_cos();
+        let (s, c) = math::sin_cos(w * t + self.phase);
         let rad = self.radius;
         let mut r = Reference {
             eta_d: Vector6::new(
