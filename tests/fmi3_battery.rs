@@ -32,8 +32,7 @@ const ERROR: sys::fmi3Status = sys::fmi3Status_fmi3Error;
 fn library() -> &'static sys::Fmi3Binding {
     static LIB: OnceLock<sys::Fmi3Binding> = OnceLock::new();
     LIB.get_or_init(|| {
-        common::fmu_dir();
-        let path = common::library::release_path(std::path::Path::new(env!("CARGO_MANIFEST_DIR")));
+        let path = common::library_under_test();
         // SAFETY: the library is this project's FMU binary.
         unsafe { sys::Fmi3Binding::new(&path) }.unwrap_or_else(|e| panic!("load {}: {e}", path.display()))
     })

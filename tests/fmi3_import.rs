@@ -1,6 +1,7 @@
 //! The packaged FMI 3.0 FMUs (array and scalar form) loaded and stepped through the `fmi`
 //! crate's FMI 3.0 import: the plant with constant thrust gives bit for bit what the same
-//! plant gives through the FMI 2.0 interface, and every FMU steps with finite outputs.
+//! plant gives through the FMI 2.0 interface, every FMU steps with finite outputs, and
+//! instances of every FMU run in threads at once as they run alone.
 
 mod common;
 
@@ -101,4 +102,74 @@ fn every_fmi3_fmu_steps_with_finite_outputs() {
             fmu.terminate().unwrap();
         }
     }
+}
+
+/// The Float64 variables of `causality` as (value reference, number of elements).
+fn float64s(import: &Fmi3Import, causality: Causality) -> Vec<(u32, usize)> {
+    import
+        .model_description()
+        .model_variables
+        .float64()
+        .iter()
+        .filter(|v| v.causality() == causality)
+        .map(|v| {
+            let len = v.dimensions.iter().map(|d| d.as_fixed().unwrap_or(1) as usize).product::<usize>();
+            (v.value_reference(), len.max(1))
+        })
+        .collect()
+}
+
+/// One run of instance `k` of an FMI 3.0 FMU: its own start time and inputs, then every
+/// Float64 input, output and parameter at the end, as bits.
+fn run_instance(import: &Fmi3Import, k: usize) -> Vec<u64> {
+    let mut fmu = import.instantiate_cs(&format!("thread-{k}"), false, false, false, false, &[]).unwrap();
+    let start = 0.37 * k as f64;
+    let h = 0.05;
+    fmu.enter_initialization_mode(None, start, None).unwrap();
+    fmu.exit_initialization_mode().unwrap();
+    for (i, (vr, len)) in float64s(import, Causality::Input).into_iter().enumerate() {
+        let drive: Vec<f64> = (0..len).map(|j| 0.5 + 0.1 * k as f64 + 0.01 * (i + j) as f64).collect();
+        fmu.set_float64(&[vr], &drive).unwrap();
+    }
+    let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
+    let mut t = start;
+    for _ in 0..80 {
+        fmu.do_step(t, h, true, &mut event, &mut terminate, &mut early, &mut last).unwrap();
+        t += h;
+    }
+    let mut bits = Vec::new();
+    let read = [Causality::Input, Causality::Output, Causality::Parameter];
+    for (vr, len) in read.into_iter().flat_map(|c| float64s(import, c)) {
+        let mut values = vec![0.0; len];
+        fmu.get_float64(&[vr], &mut values).unwrap();
+        bits.extend(values.iter().map(|x| x.to_bits()));
+    }
+    fmu.terminate().unwrap();
+    bits
+}
+
+/// Every FMU of the catalogue (FMI 3.0, arrays), four instances each, all in threads at
+/// once: each gives bit for bit what it gives alone.
+#[test]
+fn fmi3_instances_in_threads_match_sequential_runs() {
+    const PER_MODEL: usize = 4;
+    let models: Vec<&str> =
+        rov_fmu::catalogue().iter().map(|entry| (entry.info)().model_identifier).collect();
+    let imports: Vec<Fmi3Import> = models.iter().map(|m| import("fmi3", m)).collect();
+    let sequential: Vec<Vec<u64>> =
+        imports.iter().flat_map(|import| (0..PER_MODEL).map(move |k| run_instance(import, k))).collect();
+    let threaded: Vec<Vec<u64>> = std::thread::scope(|s| {
+        let handles: Vec<_> = imports
+            .iter()
+            .flat_map(|import| (0..PER_MODEL).map(move |k| (import, k)))
+            .map(|(import, k)| s.spawn(move || run_instance(import, k)))
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    for (i, (a, b)) in sequential.iter().zip(&threaded).enumerate() {
+        assert_eq!(a, b, "{} instance {}", models[i / PER_MODEL], i % PER_MODEL);
+    }
+    // Every model's runs differ from the other models' (so each library ran its own model).
+    let first_runs: std::collections::BTreeSet<_> = sequential.chunks(PER_MODEL).map(|r| &r[0]).collect();
+    assert_eq!(first_runs.len(), models.len());
 }

@@ -30,6 +30,16 @@ pub fn release_path(root: &Path) -> PathBuf {
     root.join("target").join("release").join(file_name())
 }
 
+/// The variable naming the library the C-boundary tests load instead of the release build:
+/// the binary that goes into the FMUs of another platform, run under wine or qemu-user
+/// (scripts/platforms.sh).
+pub const LIBRARY_VARIABLE: &str = "ROV_FMU_LIBRARY";
+
+/// The library under test: `$ROV_FMU_LIBRARY` if set, else [`release_path`].
+pub fn under_test(root: &Path) -> PathBuf {
+    std::env::var_os(LIBRARY_VARIABLE).map(PathBuf::from).unwrap_or_else(|| release_path(root))
+}
+
 /// Loads the library at `path` as a master does: by its exported `fmi2*` symbols.
 pub fn load(path: impl AsRef<Path>) -> Result<sys::Fmi2Binding, String> {
     let path = path.as_ref();

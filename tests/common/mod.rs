@@ -75,16 +75,33 @@ pub fn run_fmu_build(out: &std::path::Path) {
     assert!(fmu_build(&["--out".as_ref(), out.as_os_str()]), "fmu-build failed");
 }
 
-/// Builds the FMUs once per test binary with fmu-build and returns their folder.
+/// The variable naming a folder of FMUs already packed (by scripts/build-fmus.sh, for every
+/// platform) for the tests to import instead of building their own.
+pub const FMU_DIR_VARIABLE: &str = "ROV_FMU_DIR";
+
+/// The FMUs under test: `$ROV_FMU_DIR` if set, else built once per test binary with
+/// fmu-build (for this machine only) into target/fmu.
 pub fn fmu_dir() -> std::path::PathBuf {
     static BUILT: std::sync::OnceLock<std::path::PathBuf> = std::sync::OnceLock::new();
     BUILT
         .get_or_init(|| {
+            if let Some(given) = std::env::var_os(FMU_DIR_VARIABLE) {
+                return given.into();
+            }
             let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target").join("fmu");
             run_fmu_build(&out);
             out
         })
         .clone()
+}
+
+/// The shared library the C-boundary tests load: `$ROV_FMU_LIBRARY` as given, else the
+/// release build, which fmu-build makes on first use.
+pub fn library_under_test() -> std::path::PathBuf {
+    if std::env::var_os(library::LIBRARY_VARIABLE).is_none() {
+        fmu_dir();
+    }
+    library::under_test(std::path::Path::new(env!("CARGO_MANIFEST_DIR")))
 }
 
 pub fn fmu_path(model: &str) -> std::path::PathBuf {

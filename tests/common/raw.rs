@@ -18,14 +18,13 @@ pub const WARNING: sys::fmi2Status = sys::fmi2Status_fmi2Warning;
 pub const DISCARD: sys::fmi2Status = sys::fmi2Status_fmi2Discard;
 pub const ERROR: sys::fmi2Status = sys::fmi2Status_fmi2Error;
 
-/// The release build of the library (see `library::release_path`), built by fmu-build on
-/// first use, with the log lines of its instances captured by instance name.
+/// The library under test (see `library::under_test`), built by fmu-build on first use
+/// unless it is given, with the log lines of its instances captured by instance name.
 pub fn library() -> &'static sys::Fmi2Binding {
     static LIB: OnceLock<sys::Fmi2Binding> = OnceLock::new();
     super::library::capture_log();
     LIB.get_or_init(|| {
-        super::fmu_dir();
-        let path = super::library::release_path(std::path::Path::new(env!("CARGO_MANIFEST_DIR")));
+        let path = super::library_under_test();
         super::library::load(path).unwrap_or_else(|e| panic!("{e}"))
     })
 }

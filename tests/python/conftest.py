@@ -1,5 +1,8 @@
-"""Shared fixtures: the FMUs built once per session by fmu-build."""
+"""Shared fixtures: the FMUs under test, built once per session by fmu-build (for this
+machine), or the folder $ROV_FMU_DIR names, packed for every platform by
+scripts/build-fmus.sh (as scripts/test.sh runs the suite)."""
 
+import os
 import pathlib
 import subprocess
 
@@ -11,6 +14,8 @@ FMU_DIR = ROOT / "target" / "fmu"
 
 @pytest.fixture(scope="session")
 def fmu_dir():
+    if os.environ.get("ROV_FMU_DIR"):
+        return pathlib.Path(os.environ["ROV_FMU_DIR"])
     subprocess.run(
         ["cargo", "run", "--quiet", "--release", "-p", "fmu-build", "--", "--out", str(FMU_DIR)],
         cwd=ROOT,
