@@ -46,6 +46,16 @@ fn list_runs_prints_the_scenario_file_runs() {
         let key = run.key.as_deref().unwrap();
         assert!(text.lines().any(|l| l.starts_with(&format!("{key}\t"))));
     }
+    // Of another scenario file too.
+    let realistic = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/realistic.json");
+    let out = rov_experiment(&["--scenario", realistic, "--list-runs"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let keys: Vec<String> = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .map(|l| l.split('\t').next().unwrap().to_string())
+        .collect();
+    assert_eq!(keys, ["realistic_mcsmc", "realistic_lsm"]);
+    assert!(!rov_experiment(&["--list-runs", "--run", "mcsmc"]).status.success());
 }
 
 #[test]

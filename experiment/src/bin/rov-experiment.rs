@@ -5,6 +5,7 @@
 //!     rov-experiment --fmus fmus --run mcsmc_0.1 --csv mcsmc_0.1.csv
 //!     rov-experiment --fmus fmus --controller lsm --stop 20 --lsm-knows-disturbance
 //!     rov-experiment --list-runs
+//!     rov-experiment --scenario experiment/scenarios/realistic.json --list-runs
 //!     rov-experiment --fmus fmus --controller lsm --stop 40 --set plant.m=15.2 --set disturbance.A[1]=0
 //!     rov-experiment --fmus fmus --batch runs.jsonl      (or --batch - for stdin)
 //!
@@ -93,7 +94,7 @@ struct Cli {
     batch: Option<PathBuf>,
 
     /// Print the scenario file's runs and exit
-    #[arg(long, exclusive = true)]
+    #[arg(long, conflicts_with_all = ["run", "controller", "lsm_knows_disturbance", "csv", "settings", "step", "stop", "batch", "log_interval", "vehicle"])]
     list_runs: bool,
 }
 
