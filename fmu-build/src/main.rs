@@ -1,14 +1,21 @@
-//! fmu-build: builds the rov-fmu shared library in release mode and packs, per model of
-//! the catalogue, one FMI 2.0 FMU and two FMI 3.0 FMUs (array and scalar form), each
-//! co-simulation and model exchange, all with the same binary.
+//! fmu-build: packs, per model of the catalogue, one FMI 2.0 FMU and two FMI 3.0 FMUs
+//! (array and scalar form), each co-simulation and model exchange, all with the same
+//! binaries: the shared libraries given with `--binary PLATFORM=PATH`, one per platform
+//! (scripts/build-fmus.sh builds them for x86_64-linux, x86_64-windows and aarch64-linux),
+//! or else the rov-fmu library built here for this machine alone.
 //!
-//!     cargo run -p fmu-build --release [-- --out DIR] [--update-model-descriptions | --check]
+//!     cargo run -p fmu-build --release [-- --out DIR] [--binary PLATFORM=PATH …]
+//!     cargo run -p fmu-build --release -- --update-model-descriptions | --check
+//!
+//! A platform goes into the FMI 2.0 archives under its FMI 2.0 folder (linux64, win64, …)
+//! and into the FMI 3.0 ones under its platform tuple (x86_64-linux, …); FMI 2.0 has no
+//! folder for aarch64, so an aarch64 binary goes into the FMI 3.0 archives only.
 //!
 //! Next to each FMU it writes <modelName>_OspModelDescription.xml (see osp.rs).
 //!
 //! Each FMU's documentation/index.html holds its variable tables and the project's
-//! documentation (docs/model.md, docs/experiment.md) rendered to HTML, so that the .fmu
-//! alone tells what it computes.
+//! documentation (docs/model.md, experiment.md, actuators.md, platforms.md) rendered to
+//! HTML, so that the .fmu alone tells what it computes.
 //!
 //! The archives are reproducible: fixed entry order, timestamps and permissions, and the
 //! documentation compiled in with `include_str!`, so the same sources and toolchain give
@@ -30,12 +37,12 @@ use zip::write::SimpleFileOptions;
 
 mod osp;
 
-/// Builds the rov-fmu shared library and packs FMI 2.0 and FMI 3.0 FMUs (co-simulation and model exchange) per model.
+/// Packs FMI 2.0 and FMI 3.0 FMUs (co-simulation and model exchange) per model, with a binary per platform.
 ///
-/// Without options it writes RovPlant.fmu, Mcsmc.fmu, Lsm.fmu, Trajectory.fmu and
-/// Disturbance.fmu (FMI 2.0) to <target>/fmu, the FMI 3.0 ones to <target>/fmu/fmi3
-/// (vectors and matrices as arrays) and <target>/fmu/fmi3-scalar (one scalar per
-/// element), and warns if the checked-in model descriptions or parameter sets are stale.
+/// Without options it builds the rov-fmu library for this machine and writes one .fmu per
+/// model (FMI 2.0) to <target>/fmu, the FMI 3.0 ones to <target>/fmu/fmi3 (vectors and
+/// matrices as arrays) and <target>/fmu/fmi3-scalar (one scalar per element), and warns if
+/// the checked-in model descriptions or parameter sets are stale.
 #[derive(Debug, Parser)]
 #[command(name = "fmu-build", version)]
 struct Cli {
@@ -52,6 +59,12 @@ struct Cli {
     /// tables generate (builds no FMU)
     #[arg(long)]
     check: bool,
+
+    /// Pack this shared library as the binary of PLATFORM (an FMI 3.0 platform tuple such as
+    /// x86_64-linux, x86_64-windows, aarch64-linux); repeat for each platform. Without it,
+    /// fmu-build builds the library for this machine and packs that alone.
+    #[arg(long, value_name = "PLATFORM=PATH", value_parser = parse_binary, conflicts_with_all = ["check", "update_model_descriptions"])]
+    binary: Vec<(Platform, PathBuf)>,
 }
 
 fn workspace_root() -> PathBuf {
@@ -88,27 +101,64 @@ fn build_library(root: &Path) -> Result<PathBuf, String> {
     }
 }
 
-/// The FMI 2.0 platform folder of this machine.
-fn platform_folder() -> Result<&'static str, String> {
-    match (std::env::consts::OS, std::env::consts::ARCH) {
-        ("linux", "x86_64") => Ok("linux64"),
-        ("linux", "x86") => Ok("linux32"),
-        ("windows", "x86_64") => Ok("win64"),
-        ("macos", _) => Ok("darwin64"),
-        (os, arch) => Err(format!("no FMI 2.0 platform folder for {os}/{arch}")),
+/// A platform an FMU can carry a binary for: its FMI 3.0 platform tuple (FMI 3.0, section
+/// 2.5.1.1), its FMI 2.0 folder where FMI 2.0 has one (section 2.3), and the file suffix of
+/// a shared library there.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Platform {
+    pub tuple: &'static str,
+    pub fmi2_folder: Option<&'static str>,
+    pub suffix: &'static str,
+}
+
+/// Every platform fmu-build knows, in the order their binaries go into an archive.
+pub const PLATFORMS: [Platform; 7] = [
+    Platform { tuple: "x86_64-linux", fmi2_folder: Some("linux64"), suffix: ".so" },
+    Platform { tuple: "x86-linux", fmi2_folder: Some("linux32"), suffix: ".so" },
+    Platform { tuple: "aarch64-linux", fmi2_folder: None, suffix: ".so" },
+    Platform { tuple: "x86_64-windows", fmi2_folder: Some("win64"), suffix: ".dll" },
+    Platform { tuple: "x86-windows", fmi2_folder: Some("win32"), suffix: ".dll" },
+    Platform { tuple: "x86_64-darwin", fmi2_folder: Some("darwin64"), suffix: ".dylib" },
+    Platform { tuple: "aarch64-darwin", fmi2_folder: None, suffix: ".dylib" },
+];
+
+impl Platform {
+    pub fn by_tuple(tuple: &str) -> Option<Platform> {
+        PLATFORMS.iter().copied().find(|p| p.tuple == tuple)
+    }
+
+    /// The platform of the machine fmu-build runs on.
+    pub fn host() -> Result<Platform, String> {
+        let arch = std::env::consts::ARCH;
+        let os = match std::env::consts::OS {
+            "macos" => "darwin",
+            os => os,
+        };
+        Platform::by_tuple(&format!("{arch}-{os}"))
+            .ok_or_else(|| format!("no FMI platform for {}/{}", std::env::consts::OS, std::env::consts::ARCH))
+    }
+
+    /// The folder under binaries/ of this platform in an FMU of `flavour`, if it has one.
+    fn folder(self, flavour: Flavour) -> Option<&'static str> {
+        match flavour {
+            Flavour::Fmi2 => self.fmi2_folder,
+            Flavour::Fmi3(_) => Some(self.tuple),
+        }
     }
 }
 
-/// The FMI 3.0 platform tuple of this machine (FMI 3.0, section 2.5.1.1).
-fn platform_tuple() -> Result<&'static str, String> {
-    match (std::env::consts::OS, std::env::consts::ARCH) {
-        ("linux", "x86_64") => Ok("x86_64-linux"),
-        ("linux", "aarch64") => Ok("aarch64-linux"),
-        ("windows", "x86_64") => Ok("x86_64-windows"),
-        ("macos", "x86_64") => Ok("x86_64-darwin"),
-        ("macos", "aarch64") => Ok("aarch64-darwin"),
-        (os, arch) => Err(format!("no FMI 3.0 platform tuple for {os}/{arch}")),
+/// `--binary PLATFORM=PATH`: the shared library to pack for one platform.
+fn parse_binary(text: &str) -> Result<(Platform, PathBuf), String> {
+    let (tuple, path) =
+        text.split_once('=').ok_or_else(|| format!("expected PLATFORM=PATH, got {text:?}"))?;
+    let platform = Platform::by_tuple(tuple).ok_or_else(|| {
+        let known: Vec<&str> = PLATFORMS.iter().map(|p| p.tuple).collect();
+        format!("unknown platform {tuple:?} (known: {})", known.join(", "))
+    })?;
+    if path.is_empty() {
+        return Err(format!("no path for {tuple}"));
     }
+    Ok((platform, PathBuf::from(path)))
 }
 
 /// One kind of FMU this tool packs.
@@ -136,13 +186,6 @@ impl Flavour {
         }
     }
 
-    fn binaries_folder(self) -> Result<&'static str, String> {
-        match self {
-            Flavour::Fmi2 => platform_folder(),
-            Flavour::Fmi3(_) => platform_tuple(),
-        }
-    }
-
     /// What the documentation page says of the FMU's interface.
     fn summary(self) -> &'static str {
         match self {
@@ -162,10 +205,11 @@ fn html_escape(text: &str) -> String {
 }
 
 /// The documentation packed into every FMU: (file name, markdown), in page order.
-const DOCS: [(&str, &str); 3] = [
+const DOCS: [(&str, &str); 4] = [
     ("model.md", include_str!("../../docs/model.md")),
     ("experiment.md", include_str!("../../docs/experiment.md")),
     ("actuators.md", include_str!("../../docs/actuators.md")),
+    ("platforms.md", include_str!("../../docs/platforms.md")),
 ];
 
 /// The sections of the documentation that say what one FMU computes: (label, link target
@@ -334,7 +378,7 @@ section.doc{border-top:2px solid #ccc;margin-top:2em}";
 
 /// documentation/index.html: what the FMU is, its variables (from the same table as
 /// modelDescription.xml) and the equations and definitions it implements.
-fn documentation(info: &ModelInfo, flavour: Flavour) -> String {
+fn documentation(info: &ModelInfo, flavour: Flavour, platforms: &[&str]) -> String {
     let docs: Vec<(&str, String, String)> = DOCS
         .iter()
         .map(|(file, markdown)| {
@@ -343,8 +387,9 @@ fn documentation(info: &ModelInfo, flavour: Flavour) -> String {
         })
         .collect();
     let mut html = format!(
-        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"><title>{name}</title><style>{STYLE}</style></head><body>\n<h1>{name}</h1>\n<p>{description}</p>\n<p>{summary} Generated by rov-fmu {version} from the same variable table as modelDescription.xml.</p>\n",
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"><title>{name}</title><style>{STYLE}</style></head><body>\n<h1>{name}</h1>\n<p>{description}</p>\n<p>{summary} Binaries for {platforms}. Generated by rov-fmu {version} from the same variable table as modelDescription.xml.</p>\n",
         summary = flavour.summary(),
+        platforms = platforms.join(", "),
         name = html_escape(info.model_name),
         description = html_escape(info.description),
         version = env!("CARGO_PKG_VERSION"),
@@ -465,30 +510,50 @@ pub fn generated_files() -> Vec<(PathBuf, String)> {
     files
 }
 
-fn pack(info: &ModelInfo, flavour: Flavour, library: &[u8], out: &Path) -> Result<PathBuf, String> {
+/// One shared library to pack, read once for every FMU.
+struct Binary {
+    platform: Platform,
+    bytes: Vec<u8>,
+}
+
+/// The binaries/ entries of an FMU of `flavour`: one per platform that the flavour has a
+/// folder for, in the order of [`PLATFORMS`].
+fn binary_entries<'a>(info: &ModelInfo, flavour: Flavour, binaries: &'a [Binary]) -> Vec<(String, &'a [u8])> {
+    let mut entries: Vec<(usize, String, &[u8])> = binaries
+        .iter()
+        .filter_map(|binary| {
+            let folder = binary.platform.folder(flavour)?;
+            let order = PLATFORMS.iter().position(|p| *p == binary.platform).expect("a known platform");
+            let name = format!("binaries/{folder}/{}{}", info.model_identifier, binary.platform.suffix);
+            Some((order, name, binary.bytes.as_slice()))
+        })
+        .collect();
+    entries.sort_by_key(|(order, _, _)| *order);
+    entries.into_iter().map(|(_, name, bytes)| (name, bytes)).collect()
+}
+
+fn pack(info: &ModelInfo, flavour: Flavour, binaries: &[Binary], out: &Path) -> Result<PathBuf, String> {
     let path = out.join(format!("{}.fmu", info.model_identifier));
+    let binaries = binary_entries(info, flavour, binaries);
+    if binaries.is_empty() {
+        return Err(format!("{}: no binary for any platform of this FMI version", path.display()));
+    }
+    let folders: Vec<&str> =
+        binaries.iter().map(|(name, _)| name.split('/').nth(1).expect("binaries/<folder>/…")).collect();
     let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let options = SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .last_modified_time(zip::DateTime::default())
         .unix_permissions(0o644);
-    let entries = [
-        ("modelDescription.xml".to_string(), flavour.model_description(info).into_bytes()),
-        (
-            format!(
-                "binaries/{}/{}{}",
-                flavour.binaries_folder()?,
-                info.model_identifier,
-                std::env::consts::DLL_SUFFIX
-            ),
-            library.to_vec(),
-        ),
-        ("documentation/index.html".to_string(), documentation(info, flavour).into_bytes()),
-    ];
+    let model_description = flavour.model_description(info).into_bytes();
+    let documentation = documentation(info, flavour, &folders).into_bytes();
+    let mut entries: Vec<(String, &[u8])> = vec![("modelDescription.xml".to_string(), &model_description)];
+    entries.extend(binaries);
+    entries.push(("documentation/index.html".to_string(), &documentation));
     for (name, bytes) in entries {
         zip.start_file(name.as_str(), options).map_err(|e| format!("{name}: {e}"))?;
-        zip.write_all(&bytes).map_err(|e| format!("{name}: {e}"))?;
+        zip.write_all(bytes).map_err(|e| format!("{name}: {e}"))?;
     }
     zip.finish().map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(path)
@@ -531,14 +596,22 @@ fn run(cli: Cli) -> Result<(), String> {
             stale.join(", ")
         );
     }
-    let library = build_library(&root)?;
-    let bytes = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
+    let libraries =
+        if cli.binary.is_empty() { vec![(Platform::host()?, build_library(&root)?)] } else { cli.binary };
+    let mut binaries: Vec<Binary> = Vec::new();
+    for (platform, path) in libraries {
+        if binaries.iter().any(|b| b.platform == platform) {
+            return Err(format!("two binaries for {}", platform.tuple));
+        }
+        let bytes = std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        binaries.push(Binary { platform, bytes });
+    }
     for flavour in FLAVOURS {
         let folder = out.join(flavour.folder());
         std::fs::create_dir_all(&folder).map_err(|e| format!("{}: {e}", folder.display()))?;
         for entry in catalogue {
             let info = (entry.info)();
-            let path = pack(info, flavour, &bytes, &folder)?;
+            let path = pack(info, flavour, &binaries, &folder)?;
             println!("{}", path.display());
             // libcosim (FMI 2.0) reads an FMU's OSP model description from the FMU's folder.
             if flavour == Flavour::Fmi2 {
@@ -598,7 +671,7 @@ mod tests {
     fn documentation_is_complete_and_its_links_resolve() {
         for entry in rov_fmu::catalogue() {
             let info = (entry.info)();
-            let html = documentation(info, Flavour::Fmi3(Form::Array));
+            let html = documentation(info, Flavour::Fmi3(Form::Array), &["x86_64-linux"]);
             let ids = attribute_values(&html, "id");
             for id in &ids {
                 assert_eq!(
@@ -632,6 +705,55 @@ mod tests {
     }
 
     #[test]
+    fn binaries_are_named_by_platform_tuple() {
+        let (platform, path) = parse_binary("x86_64-windows=/tmp/rov_fmu.dll").unwrap();
+        assert_eq!((platform.fmi2_folder, platform.suffix), (Some("win64"), ".dll"));
+        assert_eq!(path, PathBuf::from("/tmp/rov_fmu.dll"));
+        assert!(parse_binary("aarch64-linux=a=b.so").is_ok(), "a path may contain '='");
+        assert!(parse_binary("linux64=/tmp/x.so").unwrap_err().contains("known: x86_64-linux"));
+        assert!(parse_binary("x86_64-linux=").is_err());
+        assert!(parse_binary("/tmp/x.so").unwrap_err().contains("PLATFORM=PATH"));
+        assert!(Platform::host().is_ok());
+    }
+
+    /// FMI 2.0 archives get the platforms FMI 2.0 has folders for, FMI 3.0 ones all, in
+    /// the order of PLATFORMS whatever the order given.
+    #[test]
+    fn each_fmi_version_gets_the_platforms_it_has_folders_for() {
+        let info = (rov_fmu::catalogue()[0].info)();
+        let id = info.model_identifier;
+        let binaries: Vec<Binary> = ["aarch64-linux", "x86_64-windows", "x86_64-linux"]
+            .iter()
+            .map(|t| Binary { platform: Platform::by_tuple(t).unwrap(), bytes: t.as_bytes().to_vec() })
+            .collect();
+        let names = |flavour| -> Vec<(String, Vec<u8>)> {
+            binary_entries(info, flavour, &binaries).into_iter().map(|(n, b)| (n, b.to_vec())).collect()
+        };
+        assert_eq!(
+            names(Flavour::Fmi2),
+            [
+                (format!("binaries/linux64/{id}.so"), b"x86_64-linux".to_vec()),
+                (format!("binaries/win64/{id}.dll"), b"x86_64-windows".to_vec()),
+            ]
+        );
+        let fmi3: Vec<String> = names(Flavour::Fmi3(Form::Scalar)).into_iter().map(|(n, _)| n).collect();
+        assert_eq!(
+            fmi3,
+            [
+                format!("binaries/x86_64-linux/{id}.so"),
+                format!("binaries/aarch64-linux/{id}.so"),
+                format!("binaries/x86_64-windows/{id}.dll"),
+            ]
+        );
+        let only_arm = [Binary { platform: Platform::by_tuple("aarch64-linux").unwrap(), bytes: vec![1] }];
+        let out = std::env::temp_dir().join(format!("fmu-build-test-{}", std::process::id()));
+        std::fs::create_dir_all(&out).unwrap();
+        assert!(pack(info, Flavour::Fmi2, &only_arm, &out).unwrap_err().contains("no binary"));
+        assert!(pack(info, Flavour::Fmi3(Form::Array), &only_arm, &out).is_ok());
+        std::fs::remove_dir_all(&out).unwrap();
+    }
+
+    #[test]
     fn command_line() {
         use clap::CommandFactory;
         Cli::command().debug_assert();
@@ -641,5 +763,15 @@ mod tests {
         assert!(Cli::try_parse_from(["fmu-build", "--check", "--update-model-descriptions"]).is_err());
         assert!(Cli::try_parse_from(["fmu-build", "--out"]).is_err());
         assert!(Cli::try_parse_from(["fmu-build", "--bogus"]).is_err());
+        let cli = Cli::try_parse_from([
+            "fmu-build",
+            "--binary",
+            "x86_64-linux=a.so",
+            "--binary",
+            "x86_64-windows=b.dll",
+        ])
+        .unwrap();
+        assert_eq!(cli.binary.len(), 2);
+        assert!(Cli::try_parse_from(["fmu-build", "--binary", "x86_64-linux=a.so", "--check"]).is_err());
     }
 }
