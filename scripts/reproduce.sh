@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The main job: build the seven FMUs (FMI 2.0 into fmus/, FMI 3.0 into fmus/fmi3 and
-# fmus/fmi3-scalar), then reproduce the paper's experiment
+# fmus/fmi3-scalar), each with its binaries for Linux x86_64, Windows x86_64 and (FMI 3.0)
+# Linux aarch64 (scripts/build-fmus.sh), then reproduce the paper's experiment
 # (CSV, figures, metrics table, and the SSPs and OSP system structures it ran in fmpy,
 # libcosim and ecos) into results/.
 source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
-cargo run --quiet --release -p fmu-build -- --out "$ROOT/fmus"
+./scripts/build-fmus.sh "$ROOT/fmus"
 python python/report.py --fmus "$ROOT/fmus" --out "$ROOT/results"
 # The same question under physical limits: thrusters, current, 50 Hz (docs/experiment.md §8).
 python python/realistic_report.py --fmus "$ROOT/fmus" --out "$ROOT/results"

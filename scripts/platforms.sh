@@ -1,0 +1,138 @@
+# Sourced after env.sh: the platforms every FMU carries, how each one's binary is built,
+# and where each one runs for its tests. One place for the cross toolchains, used by
+# scripts/build-fmus.sh (the binaries that go into the FMUs) and scripts/test.sh (the
+# C-boundary test suites run on each platform from that same binary).
+#
+#   x86_64-linux    FMI 2.0 linux64, FMI 3.0 x86_64-linux: cargo-zigbuild against the
+#                   symbols of glibc 2.17, so it loads on any Linux since 2014 (RHEL 7,
+#                   Ubuntu 14.04); its tests run here, natively.
+#   x86_64-windows  FMI 2.0 win64, FMI 3.0 x86_64-windows: Debian's Rust (rustc-web, with the
+#                   std sources of rust-web-src) building std for x86_64-pc-windows-gnu
+#                   (-Zbuild-std), linked by MinGW-w64; its tests run under Wine.
+#   aarch64-linux   FMI 3.0 aarch64-linux: the same Rust and -Zbuild-std, linked by zig
+#                   against glibc 2.17; its tests run under qemu-user.
+#
+# Every platform builds in its own target folder (target/platforms/<platform>), so the
+# host's own build and tests are never rebuilt by it.
+
+PLATFORMS=(x86_64-linux x86_64-windows aarch64-linux)
+# The glibc whose symbol versions the Linux binaries may use at most.
+GLIBC_BASELINE=2.17
+# Debian's Rust, which (unlike a rustup toolchain here) has the standard library's
+# sources to build std for a target it has no prebuilt std for.
+DEBIAN_RUST=/usr/bin
+DEBIAN_PACKAGES=(rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64 gcc-aarch64-linux-gnu
+  libc6-dev-arm64-cross wine64 qemu-user)
+CARGO_ZIGBUILD_VERSION=0.25.0
+
+platform_triple() {
+  case "$1" in
+    x86_64-linux) echo x86_64-unknown-linux-gnu ;;
+    x86_64-windows) echo x86_64-pc-windows-gnu ;;
+    aarch64-linux) echo aarch64-unknown-linux-gnu ;;
+    *) echo "unknown platform $1" >&2; return 1 ;;
+  esac
+}
+
+platform_target_dir() { echo "$ROOT/target/platforms/$1"; }
+
+# The shared library that goes into the FMUs.
+platform_library() {
+  local triple dir
+  triple="$(platform_triple "$1")"
+  dir="$(platform_target_dir "$1")/$triple/release"
+  case "$1" in
+    *-windows) echo "$dir/rov_fmu.dll" ;;
+    *) echo "$dir/librov_fmu.so" ;;
+  esac
+}
+
+# Installs what the platforms need and this machine lacks: Debian's packages when running
+# as root with apt, cargo-zigbuild into the project's venv. Says what it could not install;
+# never fails (platform_missing then tells which platform is skipped and why).
+platform_install() {
+  local missing=() package
+  for package in "${DEBIAN_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
+  done
+  if [ "${#missing[@]}" -gt 0 ]; then
+    if command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
+      echo "platforms: installing Debian packages ${missing[*]}"
+      (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null) \
+        || echo "platforms: apt-get could not install ${missing[*]}"
+    fi
+  fi
+  if ! command -v cargo-zigbuild >/dev/null 2>&1; then
+    echo "platforms: installing cargo-zigbuild $CARGO_ZIGBUILD_VERSION into .venv"
+    cargo install --quiet --locked --root "$VENV" cargo-zigbuild --version "$CARGO_ZIGBUILD_VERSION" \
+      || echo "platforms: cargo install cargo-zigbuild failed"
+  fi
+}
+
+# Prints why PLATFORM cannot be built or tested here (and returns 0), or nothing (returns 1).
+platform_missing() {
+  local needs=()
+  case "$1" in
+    x86_64-linux)
+      command -v cargo-zigbuild >/dev/null 2>&1 || needs+=("cargo-zigbuild")
+      python -c 'import ziglang' 2>/dev/null || needs+=("the ziglang Python package") ;;
+    x86_64-windows)
+      [ -x "$DEBIAN_RUST/rustc" ] && [ -d /usr/lib/rustlib/src/rust/library ] || needs+=("Debian's rustc-web and rust-web-src")
+      command -v x86_64-w64-mingw32-gcc >/dev/null 2>&1 || needs+=("gcc-mingw-w64-x86-64")
+      command -v wine >/dev/null 2>&1 || needs+=("wine64") ;;
+    aarch64-linux)
+      [ -x "$DEBIAN_RUST/rustc" ] && [ -d /usr/lib/rustlib/src/rust/library ] || needs+=("Debian's rustc-web and rust-web-src")
+      command -v cargo-zigbuild >/dev/null 2>&1 || needs+=("cargo-zigbuild")
+      command -v aarch64-linux-gnu-gcc >/dev/null 2>&1 && [ -d /usr/aarch64-linux-gnu/lib ] \
+        || needs+=("gcc-aarch64-linux-gnu and libc6-dev-arm64-cross")
+      command -v qemu-aarch64 >/dev/null 2>&1 || needs+=("qemu-user") ;;
+  esac
+  if [ "${#needs[@]}" -gt 0 ]; then
+    local IFS=,
+    echo "$1 needs ${needs[*]}"
+    return 0
+  fi
+  return 1
+}
+
+# The -isystem flags of zig's own C headers for TARGET (a zig target such as
+# x86_64-linux-gnu.2.17), for bindgen: cargo-zigbuild 0.25 does not find them with zig 0.17.
+zig_include_flags() {
+  (cd / && python -m ziglang cc -### -target "$1" -x c -c /dev/null 2>&1) \
+    | grep -o '"-isystem" "[^"]*"' | sed 's/"-isystem" "\([^"]*\)"/-isystem \1/' | tr '\n' ' '
+}
+
+# Runs `cargo SUBCOMMAND ARGS...` (build, test, run) for PLATFORM in its own target folder,
+# release profile, binaries stripped and reproducible (no timestamps, no build paths).
+platform_cargo() {
+  local platform="$1" subcommand="$2"
+  shift 2
+  local triple target_dir remap
+  triple="$(platform_triple "$platform")"
+  target_dir="$(platform_target_dir "$platform")"
+  remap="--remap-path-prefix=$ROOT=/rov-fmu --remap-path-prefix=${CARGO_HOME:-$HOME/.cargo}=/cargo"
+  case "$platform" in
+    x86_64-linux)
+      CARGO="$(command -v cargo)" CARGO_PROFILE_RELEASE_STRIP=symbols \
+      CARGO_TARGET_X86_64_UNKNOWN_LINUX_GNU_RUSTFLAGS="$remap" \
+      BINDGEN_EXTRA_CLANG_ARGS="$(zig_include_flags "x86_64-linux-gnu.$GLIBC_BASELINE")" \
+        cargo-zigbuild "$subcommand" --release --target "$triple.$GLIBC_BASELINE" --target-dir "$target_dir" "$@" ;;
+    x86_64-windows)
+      CARGO="$DEBIAN_RUST/cargo" RUSTC="$DEBIAN_RUST/rustc" RUSTDOC="$DEBIAN_RUST/rustdoc" RUSTC_BOOTSTRAP=1 \
+      CARGO_PROFILE_RELEASE_STRIP=symbols \
+      CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc \
+      CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUSTFLAGS="$remap -C link-arg=-Wl,--no-insert-timestamp" \
+      CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUNNER="$ROOT/scripts/wine-run.sh" \
+      BINDGEN_EXTRA_CLANG_ARGS_x86_64_pc_windows_gnu="-isystem $(x86_64-w64-mingw32-gcc -print-file-name=include)" \
+        "$DEBIAN_RUST/cargo" "$subcommand" --release -Zbuild-std=std,panic_unwind --target "$triple" \
+        --target-dir "$target_dir" "$@" ;;
+    aarch64-linux)
+      CARGO="$DEBIAN_RUST/cargo" RUSTC="$DEBIAN_RUST/rustc" RUSTDOC="$DEBIAN_RUST/rustdoc" RUSTC_BOOTSTRAP=1 \
+      CARGO_PROFILE_RELEASE_STRIP=symbols \
+      CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_RUSTFLAGS="$remap" \
+      CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_RUNNER="qemu-aarch64 -L /usr/aarch64-linux-gnu" \
+      BINDGEN_EXTRA_CLANG_ARGS="$(zig_include_flags "aarch64-linux-gnu.$GLIBC_BASELINE")" \
+        cargo-zigbuild "$subcommand" --release -Zbuild-std=std,panic_unwind --target "$triple.$GLIBC_BASELINE" \
+        --target-dir "$target_dir" "$@" ;;
+  esac
+}
