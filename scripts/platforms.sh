@@ -103,7 +103,10 @@ zig_include_flags() {
 }
 
 # Runs `cargo SUBCOMMAND ARGS...` (build, test, run) for PLATFORM in its own target folder,
-# release profile, binaries stripped and reproducible (no timestamps, no build paths).
+# release profile, binaries stripped and reproducible (no timestamps, no build paths). The
+# Linux binaries come out byte for byte the same from any checkout; the Windows DLL from
+# the same checkout folder (GNU ld lays its import table out differently when the folder
+# differs, though the link command is the same).
 platform_cargo() {
   local platform="$1" subcommand="$2"
   shift 2

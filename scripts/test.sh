@@ -47,7 +47,7 @@ for platform in "${PLATFORMS[@]}"; do
   echo "test: the C-boundary suites on $platform, from $ROV_FMU_LIBRARY"
   case "$platform" in
     # The host's own test binaries, loading the portable library instead of target/release's.
-    x86_64-linux) cargo test --quiet --release -p rov-fmu "${tests[@]}" ;;
+    x86_64-linux) cargo test --quiet --release "${tests[@]}" ;;
     x86_64-windows)
       platform_cargo "$platform" test --quiet -p rov-fmu "${tests[@]}"
       platform_cargo "$platform" build --quiet -p rov-experiment --bin rov-experiment
