@@ -2,9 +2,9 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Current"
-  guid="{3b2f2b04-29cc-5146-a660-37a786b10cf4}"
+  guid="{26140425-26fb-5bc4-bfc2-c18a7ec367aa}"
   description="Ocean current velocity in NED (docs/actuators.md E10), constant or with a seeded Gauss-Markov speed"
-  generationTool="rov-fmu 0.1.0"
+  generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <ModelExchange

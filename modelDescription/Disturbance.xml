@@ -2,9 +2,9 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Disturbance"
-  guid="{38a90169-126a-5699-960b-c79ffbd45d38}"
+  guid="{0462c084-25ee-5a10-a564-7c29bd610246}"
   description="Sinusoidal disturbance per axis (the paper&apos;s eq. 20 by default), optionally with a seeded random part"
-  generationTool="rov-fmu 0.1.0"
+  generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <ModelExchange

@@ -2,9 +2,9 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Lsm"
-  guid="{1fa858b2-182f-57cb-a344-ce06f8759a9e}"
+  guid="{e131d561-5e5c-563c-95ac-3df20f9e2837}"
   description="Conventional sliding mode trajectory-tracking controller with saturation (docs/model.md E7)"
-  generationTool="rov-fmu 0.1.0"
+  generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <ModelExchange

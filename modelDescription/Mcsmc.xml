@@ -2,9 +2,9 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Mcsmc"
-  guid="{22bfacf7-f9dd-5ab9-a0fe-38ec786897ef}"
+  guid="{ab4e0077-6f8d-5aa9-9947-598ccf61c225}"
   description="Model-compensated sliding mode trajectory-tracking controller (docs/model.md E8)"
-  generationTool="rov-fmu 0.1.0"
+  generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <ModelExchange

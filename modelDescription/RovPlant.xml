@@ -2,9 +2,9 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="RovPlant"
-  guid="{72a0ec04-a28f-5557-8c22-0f4c5165ec95}"
+  guid="{99b09cf4-f627-5497-82e8-e9ee62c075d9}"
   description="6-DOF ROV after Fossen (docs/model.md: kinematics E1, kinetics E2-E6), BlueROV2 Heavy defaults"
-  generationTool="rov-fmu 0.1.0"
+  generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="1">
   <ModelExchange

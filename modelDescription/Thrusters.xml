@@ -2,9 +2,9 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Thrusters"
-  guid="{0b28904f-c188-5ede-a59a-d7ec45055f68}"
+  guid="{79603ee7-db6b-53ba-ace1-1e62ffb72bf3}"
   description="Eight T200 thrusters of a BlueROV2 Heavy: allocation, limits and lag (docs/actuators.md E11, E12)"
-  generationTool="rov-fmu 0.1.0"
+  generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <ModelExchange

@@ -2,9 +2,9 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Trajectory"
-  guid="{33d62124-2e1e-596e-9360-0ba1b44d44bb}"
+  guid="{f85496d9-605f-559e-ad80-90bb356e23b7}"
   description="Reference trajectory with analytic derivatives: the paper&apos;s eq. 19 or a smooth helix"
-  generationTool="rov-fmu 0.1.0"
+  generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <ModelExchange

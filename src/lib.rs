@@ -1,26 +1,28 @@
-//! rov-fmu: an ROV plant, MCSMC and LSM trajectory-tracking controllers and their
-//! sources as FMI 2.0 and FMI 3.0 FMUs, co-simulation and model exchange.
+//! rov-fmu: an ROV plant, MCSMC and LSM trajectory-tracking controllers, thrusters, the
+//! ocean current and the experiment's sources as FMI 2.0 and FMI 3.0 FMUs, co-simulation
+//! and model exchange, from one shared library.
 //!
-//! - [`physics`]: the vehicle's equations of motion (docs/model.md E1–E6) and integrators.
-//! - [`control`], [`sources`]: the tracking laws (E7, E8) and the experiment's sources.
-//! - [`fmi`]: the one module that speaks FMI, and knows nothing of ROVs: C ABI, state
-//!   machine, logging, model descriptions. Every `unsafe` line of the crate lives in
-//!   `fmi/abi.rs` and its FMI 3.0 half, `fmi/abi/fmi3.rs`.
-//! - [`models`]: each FMU's variable table and step logic behind the [`fmi::Model`] trait.
+//! - [`models`]: each FMU, a [`fmi::Model`]: its variable table and what it computes, over
+//!   the vehicle's equations and laws of the `rov-vehicle` crate ([`physics`], [`control`],
+//!   [`sources`], [`actuators`], [`math`]).
+//! - [`fmi`]: the exporter, the `fmu-shell` crate, which knows nothing of ROVs: the C ABI,
+//!   state machines, logging, model descriptions. This crate has no `unsafe` code.
+//! - [`CATALOGUE`]: the seven models, exported by the one line below.
 
 #![deny(unsafe_code)]
 // `!(x > 0.0)` is deliberate throughout: it refuses NaN together with out-of-range values.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-pub mod actuators;
-pub mod control;
-pub mod fmi;
-pub mod math;
-pub mod models;
-pub mod physics;
-pub mod sources;
+pub use fmu_shell as fmi;
+pub use rov_vehicle::{actuators, control, math, physics, sources};
 
-/// The models the FMI shell exports: it finds an instance's model here by GUID.
+pub mod models;
+
+use models::{Current, Disturbance, Lsm, Mcsmc, RovPlant, Thrusters, Trajectory};
+
+fmu_shell::export_fmus!(RovPlant, Mcsmc, Lsm, Trajectory, Disturbance, Thrusters, Current);
+
+/// The models this library exports, in the order fmu-build packs them.
 pub fn catalogue() -> &'static [fmi::ModelEntry] {
-    models::CATALOGUE
+    CATALOGUE.entries()
 }

@@ -30,6 +30,7 @@ use rov_fmu::fmi::abi::*;
 use rov_fmu::fmi::instantiation_token;
 use rov_fmu::fmi::layout::{Form, Layout};
 use rov_fmu::fmi::variables::ModelInfo;
+use rov_fmu::{fmi2Instantiate, fmi3InstantiateCoSimulation, fmi3InstantiateModelExchange};
 
 const OK: sys::fmi2Status = sys::fmi2Status_fmi2OK;
 const MAX_INSTANCES: usize = 4;

@@ -2,9 +2,9 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Current"
-  instantiationToken="{ec809f72-c567-5466-b82c-08d9438a9b80}"
+  instantiationToken="{ab9559f1-a3f9-50e1-ac3d-86cca065add7}"
   description="Ocean current velocity in NED (docs/actuators.md E10), constant or with a seeded Gauss-Markov speed"
-  generationTool="rov-fmu 0.1.0"
+  generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured">
   <ModelExchange
     modelIdentifier="Current"

@@ -2,9 +2,9 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Disturbance"
-  instantiationToken="{9a0f3bdf-d6b2-5f82-95ef-5f2f1a5cf0d4}"
+  instantiationToken="{7b8107e9-5429-5267-a4c6-eeacf183d285}"
   description="Sinusoidal disturbance per axis (the paper&apos;s eq. 20 by default), optionally with a seeded random part"
-  generationTool="rov-fmu 0.1.0"
+  generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured">
   <ModelExchange
     modelIdentifier="Disturbance"

@@ -2,9 +2,9 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Lsm"
-  instantiationToken="{0560b84f-e38e-5333-bca1-2040dba58e67}"
+  instantiationToken="{3c8b80fd-d98b-5f1b-be8f-29477892fe22}"
   description="Conventional sliding mode trajectory-tracking controller with saturation (docs/model.md E7)"
-  generationTool="rov-fmu 0.1.0"
+  generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured">
   <ModelExchange
     modelIdentifier="Lsm"

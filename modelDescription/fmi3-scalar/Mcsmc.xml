@@ -2,9 +2,9 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Mcsmc"
-  instantiationToken="{fee671ce-c664-51be-87c5-b4ef1350b478}"
+  instantiationToken="{127428c4-f3c9-59a5-aed9-680ace1e374d}"
   description="Model-compensated sliding mode trajectory-tracking controller (docs/model.md E8)"
-  generationTool="rov-fmu 0.1.0"
+  generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured">
   <ModelExchange
     modelIdentifier="Mcsmc"

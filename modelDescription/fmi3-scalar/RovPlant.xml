@@ -2,9 +2,9 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="RovPlant"
-  instantiationToken="{3937502e-4084-5eb9-8983-6ca12f4355e1}"
+  instantiationToken="{8e9d345c-f098-56f8-85c7-10df77f46bdc}"
   description="6-DOF ROV after Fossen (docs/model.md: kinematics E1, kinetics E2-E6), BlueROV2 Heavy defaults"
-  generationTool="rov-fmu 0.1.0"
+  generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured">
   <ModelExchange
     modelIdentifier="RovPlant"

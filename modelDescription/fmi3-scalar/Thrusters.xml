@@ -2,9 +2,9 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Thrusters"
-  instantiationToken="{c8368581-0559-5b73-ac02-65d3fcd1d96e}"
+  instantiationToken="{9e947412-abd8-5583-b3f8-2d682301ee1c}"
   description="Eight T200 thrusters of a BlueROV2 Heavy: allocation, limits and lag (docs/actuators.md E11, E12)"
-  generationTool="rov-fmu 0.1.0"
+  generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured">
   <ModelExchange
     modelIdentifier="Thrusters"

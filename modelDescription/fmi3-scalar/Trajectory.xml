@@ -2,9 +2,9 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Trajectory"
-  instantiationToken="{0e4e66e8-bf5a-5aa2-b937-0ab4f853ed82}"
+  instantiationToken="{48d810c1-f8c8-5dbf-b651-a45e0486c538}"
   description="Reference trajectory with analytic derivatives: the paper&apos;s eq. 19 or a smooth helix"
-  generationTool="rov-fmu 0.1.0"
+  generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured">
   <ModelExchange
     modelIdentifier="Trajectory"

@@ -2,9 +2,9 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Current"
-  instantiationToken="{3f12dc23-9407-5da4-adac-e9c2689954f7}"
+  instantiationToken="{00aaf988-34a5-5975-8662-727d01010b75}"
   description="Ocean current velocity in NED (docs/actuators.md E10), constant or with a seeded Gauss-Markov speed"
-  generationTool="rov-fmu 0.1.0"
+  generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured">
   <ModelExchange
     modelIdentifier="Current"

@@ -2,9 +2,9 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Disturbance"
-  instantiationToken="{4d8c2905-9442-5b97-a92c-8c6da552a6be}"
+  instantiationToken="{10e58276-5985-52cc-a3b6-feec3e70690f}"
   description="Sinusoidal disturbance per axis (the paper&apos;s eq. 20 by default), optionally with a seeded random part"
-  generationTool="rov-fmu 0.1.0"
+  generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured">
   <ModelExchange
     modelIdentifier="Disturbance"

@@ -2,9 +2,9 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Lsm"
-  instantiationToken="{06ec2cff-96ac-5335-847d-732de94ea24f}"
+  instantiationToken="{99c3a576-f5c8-51a2-a914-3170ab39b019}"
   description="Conventional sliding mode trajectory-tracking controller with saturation (docs/model.md E7)"
-  generationTool="rov-fmu 0.1.0"
+  generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured">
   <ModelExchange
     modelIdentifier="Lsm"

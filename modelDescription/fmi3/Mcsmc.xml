@@ -2,9 +2,9 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Mcsmc"
-  instantiationToken="{b41e7ddb-4047-57c1-b688-77c76434cd00}"
+  instantiationToken="{c18dec58-f40e-5e23-9a03-51a0d4394269}"
   description="Model-compensated sliding mode trajectory-tracking controller (docs/model.md E8)"
-  generationTool="rov-fmu 0.1.0"
+  generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured">
   <ModelExchange
     modelIdentifier="Mcsmc"

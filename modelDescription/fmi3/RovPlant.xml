@@ -2,9 +2,9 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="RovPlant"
-  instantiationToken="{4f549fc5-fbe4-5982-9b3e-29c3fdb8c040}"
+  instantiationToken="{565bad9f-951b-54c1-b69e-fb6155920240}"
   description="6-DOF ROV after Fossen (docs/model.md: kinematics E1, kinetics E2-E6), BlueROV2 Heavy defaults"
-  generationTool="rov-fmu 0.1.0"
+  generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured">
   <ModelExchange
     modelIdentifier="RovPlant"

@@ -2,9 +2,9 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Thrusters"
-  instantiationToken="{0e35189e-c074-5908-809e-b4c75379e31b}"
+  instantiationToken="{8438b45b-85f8-5ac0-bc88-a36ea9d9dbe0}"
   description="Eight T200 thrusters of a BlueROV2 Heavy: allocation, limits and lag (docs/actuators.md E11, E12)"
-  generationTool="rov-fmu 0.1.0"
+  generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured">
   <ModelExchange
     modelIdentifier="Thrusters"

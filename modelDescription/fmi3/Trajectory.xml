@@ -2,9 +2,9 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Trajectory"
-  instantiationToken="{7bf8d15e-899a-57f7-95f7-541c4095525d}"
+  instantiationToken="{5289f8c1-1be7-59fd-9396-9cbbf65bf126}"
   description="Reference trajectory with analytic derivatives: the paper&apos;s eq. 19 or a smooth helix"
-  generationTool="rov-fmu 0.1.0"
+  generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured">
   <ModelExchange
     modelIdentifier="Trajectory"

@@ -7,21 +7,22 @@ use crate::models::components::{BODY_VELOCITY, FORCE_PER_VELOCITY, RATE};
 use crate::models::controller_ports::{ControllerPorts, Sliding, CONTROLLER_EXPERIMENT};
 use crate::physics::VehicleModel;
 
-impl Enumeration for Formulation {
-    const TYPE_NAME: &'static str = "McsmcFormulation";
-    const ITEMS: &'static [(Self, &'static str, &'static str)] = &[
+/// The FMI items of [`Formulation`].
+pub const FORMULATION: Enumeration<Formulation> = Enumeration {
+    type_name: "McsmcFormulation",
+    items: &[
         (
-            Self::FrameConsistent,
+            Formulation::FrameConsistent,
             "frame_consistent",
             "nu_r = J^-1(eta) (eta_d_dot - sigma eta_err) (Slotine-Li)",
         ),
         (
-            Self::PaperLiteral,
+            Formulation::PaperLiteral,
             "paper_literal",
             "the paper's eq. 14: nu_r = nu_d - sigma eta_err (valid only while J = I)",
         ),
-    ];
-}
+    ],
+};
 
 #[derive(Debug)]
 pub struct Ports {
@@ -69,6 +70,7 @@ impl Model for Mcsmc {
             ),
             formulation: t.enumeration(
                 "formulation",
+                &FORMULATION,
                 d.formulation,
                 "Reference velocity: frame-consistent (docs/model.md E8) or the paper's literal eq. 14",
             ),

@@ -12,17 +12,18 @@ use crate::physics::integrator::{Integrator, Method, Settings};
 use crate::physics::{self, PlantState, StateParts, Vehicle, VehicleModel};
 use nalgebra::Matrix6;
 
-impl Enumeration for Method {
-    const TYPE_NAME: &'static str = "IntegratorMethod";
-    const ITEMS: &'static [(Self, &'static str, &'static str)] = &[
-        (Self::Rk4, "rk4", "classical Runge-Kutta 4, fixed sub-steps of at most max_step"),
+/// The FMI items of [`Method`].
+pub const METHOD: Enumeration<Method> = Enumeration {
+    type_name: "IntegratorMethod",
+    items: &[
+        (Method::Rk4, "rk4", "classical Runge-Kutta 4, fixed sub-steps of at most max_step"),
         (
-            Self::DormandPrince45,
+            Method::DormandPrince45,
             "dopri45",
             "Dormand-Prince 5(4), adaptive sub-steps with error control at tolerance",
         ),
-    ];
-}
+    ],
+};
 
 /// (0, 1), as [`Settings::validate`] asks: the largest f64 below 1 is the upper bound.
 const TOLERANCE: Bounds = Bounds::range(f64::MIN_POSITIVE, 1.0 - f64::EPSILON / 2.0);
@@ -84,7 +85,8 @@ impl Model for RovPlant {
             vehicle: VehicleParameters::declare(t, &Vehicle::bluerov2_heavy(), "vehicle"),
             eta0: t.real6("eta0", &POSE, units(&POSE), [0.0; 6], crate::fmi::ANY, "Initial position and attitude"),
             nu0: t.real6("nu0", &BODY_VELOCITY, units(&BODY_VELOCITY), [0.0; 6], crate::fmi::ANY, "Initial body velocity"),
-            integrator: t.enumeration("integrator", d.method, "Integration method inside a communication step"),
+            integrator: t.enumeration("integrator",
+                &METHOD, d.method, "Integration method inside a communication step"),
             max_step: t.real("max_step", Some("s"), d.max_step, POSITIVE,
                 "Longest integration sub-step; a communication step is split into sub-steps no longer than this"),
             tolerance: t.real("tolerance", None, d.tolerance, TOLERANCE,

@@ -19,18 +19,19 @@ pub enum ThrustDynamics {
     VonBenzon,
 }
 
-impl Enumeration for ThrustDynamics {
-    const TYPE_NAME: &'static str = "ThrustDynamics";
-    const ITEMS: &'static [(Self, &'static str, &'static str)] = &[
-        (Self::None, "none", "thrust = allocated command at once"),
-        (Self::FirstOrder, "first_order", "f' = (f_cmd - f)/T, T = time_constant"),
+/// The FMI items of [`ThrustDynamics`].
+pub const THRUST_DYNAMICS: Enumeration<ThrustDynamics> = Enumeration {
+    type_name: "ThrustDynamics",
+    items: &[
+        (ThrustDynamics::None, "none", "thrust = allocated command at once"),
+        (ThrustDynamics::FirstOrder, "first_order", "f' = (f_cmd - f)/T, T = time_constant"),
         (
-            Self::VonBenzon,
+            ThrustDynamics::VonBenzon,
             "von_benzon",
             "(6136 s + 108700)/(s^3 + 89 s^2 + 9258 s + 108700), von Benzon et al. 2022",
         ),
-    ];
-}
+    ],
+};
 
 const STATES: usize = THRUSTERS * LAG_STATES;
 
@@ -89,6 +90,7 @@ impl Model for Thrusters {
             thrust_min: t.real("thrust_min", Some("N"), Limits::T200_16V.min, ANY, "Reverse limit, <= 0"),
             dynamics: t.enumeration(
                 "dynamics",
+                &THRUST_DYNAMICS,
                 ThrustDynamics::FirstOrder,
                 "How each thrust follows its command",
             ),

@@ -15,25 +15,27 @@ pub enum Profile {
     Helix,
 }
 
-impl Enumeration for Profile {
-    const TYPE_NAME: &'static str = "TrajectoryProfile";
-    const ITEMS: &'static [(Self, &'static str, &'static str)] = &[
+/// The FMI items of [`Profile`].
+pub const PROFILE: Enumeration<Profile> = Enumeration {
+    type_name: "TrajectoryProfile",
+    items: &[
         (
-            Self::Paper,
+            Profile::Paper,
             "paper",
             "eq. 19 literally: straight climb, then a circle from t = 90 s (y_d jumps by 2 m there)",
         ),
-        (Self::Helix, "helix", "a smooth helix with the parameters helix.*"),
-    ];
-}
+        (Profile::Helix, "helix", "a smooth helix with the parameters helix.*"),
+    ],
+};
 
-impl Enumeration for Heading {
-    const TYPE_NAME: &'static str = "HelixHeading";
-    const ITEMS: &'static [(Self, &'static str, &'static str)] = &[
-        (Self::Fixed, "fixed", "psi_d = helix.psi0"),
-        (Self::Tangent, "tangent", "psi_d along the horizontal path velocity, offset by helix.psi0"),
-    ];
-}
+/// The FMI items of [`Heading`].
+pub const HEADING: Enumeration<Heading> = Enumeration {
+    type_name: "HelixHeading",
+    items: &[
+        (Heading::Fixed, "fixed", "psi_d = helix.psi0"),
+        (Heading::Tangent, "tangent", "psi_d along the horizontal path velocity, offset by helix.psi0"),
+    ],
+};
 
 #[derive(Debug)]
 pub struct Ports {
@@ -72,7 +74,7 @@ impl Model for Trajectory {
             eta_d: t.output6("eta_d", &POSE, "Desired position and Euler angles"),
             eta_d_dot: t.output6("eta_d_dot", &POSE_RATE, "Desired velocity in NED"),
             eta_d_ddot: t.output6("eta_d_ddot", &POSE_ACCELERATION, "Desired acceleration in NED"),
-            profile: t.enumeration("profile", Profile::Paper, "Reference profile"),
+            profile: t.enumeration("profile", &PROFILE, Profile::Paper, "Reference profile"),
             center_x: t.real("helix.center_x", Some("m"), h.center[0], ANY, "Helix centre, north"),
             center_y: t.real("helix.center_y", Some("m"), h.center[1], ANY, "Helix centre, east"),
             z0: t.real("helix.z0", Some("m"), h.z0, ANY, "Helix depth at t = 0 (down positive)"),
@@ -80,7 +82,7 @@ impl Model for Trajectory {
             period: t.real("helix.period", Some("s"), h.period, POSITIVE, "Time for one turn"),
             phase: t.real("helix.phase", Some("rad"), h.phase, ANY, "Phase of the turn at t = 0"),
             climb_rate: t.real("helix.climb_rate", Some("m/s"), h.climb_rate, ANY, "dz/dt (negative climbs)"),
-            heading: t.enumeration("helix.heading", h.heading, "Desired heading along the helix"),
+            heading: t.enumeration("helix.heading", &HEADING, h.heading, "Desired heading along the helix"),
             psi0: t.real(
                 "helix.psi0",
                 Some("rad"),

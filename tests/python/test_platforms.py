@@ -117,7 +117,7 @@ def test_experiment_on_another_platform_gives_this_machines_results_bit_for_bit(
     (under qemu-user, binaries/aarch64-linux), and by the one built for this machine: the
     same steps, metrics and CSV to the bit. That is more than the 1e-9 the comparison asks,
     because the FMUs compute their elementary functions in Rust on every platform
-    (src/math.rs) and IEEE 754 fixes the rest."""
+    (rov-vehicle/src/math.rs) and IEEE 754 fixes the rest."""
     variable, runner, kind = FOREIGN_MASTERS[platform]
     foreign_master = os.environ.get(variable)
     if not foreign_master:

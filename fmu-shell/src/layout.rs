@@ -3,7 +3,7 @@
 //! calls translated onto the table's (FMI 2.0 style, one value per reference) interface.
 //!
 //! Two forms come from one table. In the array form every vector or matrix port
-//! (`tau[1]`…`tau[6]`, `M_A[1,1]`…`M_A[6,6]`) is one Float64 array variable with one value
+//! (`u[1]`…`u[6]`, `A[1,1]`…`A[6,6]`) is one Float64 array variable with one value
 //! reference, whose values are its elements in row-major order (FMI 3.0, section 2.2.7.1).
 //! In the scalar form every table variable keeps its own value reference, unchanged.
 //! Both forms add the independent variable `time` and, for model exchange, one local
@@ -340,47 +340,13 @@ mod tests {
 
     #[test]
     fn names_split_into_base_and_indices() {
-        assert_eq!(split_index("tau[3]"), Some(("tau", vec![3])));
-        assert_eq!(split_index("M_A[2,6]"), Some(("M_A", vec![2, 6])));
+        assert_eq!(split_index("u[3]"), Some(("u", vec![3])));
+        assert_eq!(split_index("A_1[2,6]"), Some(("A_1", vec![2, 6])));
         assert_eq!(split_index("random.std_dev[1]"), Some(("random.std_dev", vec![1])));
         assert_eq!(split_index("tolerance"), None);
         assert_eq!(split_index("x[0]"), None);
         assert_eq!(split_index("x[a]"), None);
         assert_eq!(unravel(7, &[6, 6]), vec![2, 2]);
         assert_eq!(unravel(5, &[6]), vec![6]);
-    }
-
-    #[test]
-    fn every_vector_and_matrix_is_one_array_and_every_table_variable_is_reached_once() {
-        for entry in crate::catalogue() {
-            let info = (entry.info)();
-            for form in [Form::Array, Form::Scalar] {
-                let layout = Layout::new(info, form);
-                let mut reached = vec![0; info.variables.len()];
-                for (vr, v) in (0..).zip(&layout.variables) {
-                    if let Target::Table { first, len } = v.target {
-                        for t in first..first + len {
-                            reached[t as usize] += 1;
-                            assert_eq!(layout.of_table[t as usize], vr);
-                        }
-                        assert_eq!(v.dimensions.iter().product::<u32>().max(1), len);
-                    }
-                }
-                assert!(reached.iter().all(|&n| n == 1), "{}", info.model_identifier);
-                if form == Form::Scalar {
-                    assert!(
-                        (0..).zip(&layout.of_table).all(|(t, &vr)| t == vr),
-                        "scalar form is the identity"
-                    );
-                } else {
-                    // No element of an indexed port is left as a scalar.
-                    assert!(
-                        layout.variables.iter().all(|v| !v.name.contains('[')),
-                        "{}",
-                        info.model_identifier
-                    );
-                }
-            }
-        }
     }
 }

@@ -88,7 +88,7 @@ fn render(info: &ModelInfo, layout: &Layout, token: &str) -> String {
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         x,
-        "<fmiModelDescription\n  fmiVersion=\"3.0\"\n  modelName=\"{}\"\n  instantiationToken=\"{token}\"\n  description=\"{}\"\n  generationTool=\"rov-fmu {}\"\n  variableNamingConvention=\"structured\">",
+        "<fmiModelDescription\n  fmiVersion=\"3.0\"\n  modelName=\"{}\"\n  instantiationToken=\"{token}\"\n  description=\"{}\"\n  generationTool=\"fmu-shell {}\"\n  variableNamingConvention=\"structured\">",
         escape(info.model_name),
         escape(info.description),
         env!("CARGO_PKG_VERSION"),
@@ -301,46 +301,4 @@ fn unknown(x: &mut String, element: &str, vr: u32, deps: &[u32]) {
         "    <{element} valueReference=\"{vr}\" dependencies=\"{}\" dependenciesKind=\"{kinds}\"/>",
         list.join(" ")
     );
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Every array of state derivatives is the derivative of one whole array of states, in
-    /// order: otherwise its `derivative` attribute would name the wrong elements.
-    #[test]
-    fn derivative_arrays_match_state_arrays() {
-        for entry in crate::catalogue() {
-            let info = (entry.info)();
-            let layout = Layout::new(info, Form::Array);
-            for v in &layout.variables {
-                let Target::Table { first, len } = v.target else { continue };
-                let elements = &info.variables[first as usize..(first + len) as usize];
-                let Some(state) = elements[0].derivative_of else { continue };
-                let Target::Table { first: s, len: n } =
-                    layout.variables[layout.of_table[state as usize] as usize].target
-                else {
-                    panic!("a state is a table variable")
-                };
-                assert_eq!((s, n), (state, len), "{}", v.name);
-                assert!(elements.iter().zip(state..).all(|(e, s)| e.derivative_of == Some(s)), "{}", v.name);
-            }
-        }
-    }
-
-    #[test]
-    fn forms_have_distinct_tokens_and_one_independent_variable() {
-        for entry in crate::catalogue() {
-            let info = (entry.info)();
-            let array = instantiation_token(info, Form::Array);
-            let scalar = instantiation_token(info, Form::Scalar);
-            assert!(array != scalar && array != info.guid && scalar != info.guid);
-            for form in [Form::Array, Form::Scalar] {
-                let xml = model_description3_xml(info, form);
-                assert_eq!(xml.matches("causality=\"independent\"").count(), 1);
-                assert!(xml.contains(&format!("instantiationToken=\"{}\"", instantiation_token(info, form))));
-            }
-        }
-    }
 }

@@ -7,6 +7,9 @@
 //! [`with_component`], under both, is the one place where errors become statuses and log
 //! lines, and where panics stop: nothing unwinds into the master.
 
+// The standard fixes the signatures.
+#![allow(clippy::too_many_arguments)]
+
 use std::any::Any;
 use std::collections::BTreeMap;
 use std::ffi::{c_char, CStr};
@@ -20,7 +23,7 @@ use fmi_sys::fmi3 as sys3;
 use super::instance::{FmuType, Slave, StatusKind, StatusValue};
 use super::layout::Layout;
 use super::logger::{Category, Logger};
-use super::{FmiError, FmiResult, Status};
+use super::{Catalogue, FmiError, FmiResult, Status};
 
 pub mod fmi3;
 
@@ -300,10 +303,13 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
     VERSION.as_ptr()
 }
 
+/// fmi2Instantiate of a model of `catalogue`, found by its GUID; [`crate::export_fmus`]
+/// exports it.
+///
 /// # Safety
 /// Pointers as in the FMI 2.0 standard; null pointers are refused.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Instantiate(
+pub unsafe fn instantiate(
+    catalogue: &'static Catalogue,
     instance_name: sys::fmi2String,
     fmu_type: sys::fmi2Type,
     guid: sys::fmi2String,
@@ -349,7 +355,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Ok(g) => g,
             Err(e) => return refuse(e.message),
         };
-        let Some(entry) = crate::catalogue().iter().find(|entry| (entry.info)().guid == guid) else {
+        let Some(entry) = catalogue.entries().iter().find(|entry| (entry.info)().guid == guid) else {
             return refuse(format!(
                 "GUID {guid} matches none of this library's models; the modelDescription.xml does not belong to this binary"
             ));
@@ -1077,7 +1083,6 @@ const _: () = {
     let _: sys::fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
     let _: sys::fmi2GetVersionTYPE = Some(fmi2GetVersion);
     let _: sys::fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
-    let _: sys::fmi2InstantiateTYPE = Some(fmi2Instantiate);
     let _: sys::fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
     let _: sys::fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
     let _: sys::fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);

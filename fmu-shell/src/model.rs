@@ -9,8 +9,8 @@ use nalgebra::{Vector3, Vector6};
 
 use super::jacobian::Jacobian;
 use super::variables::{
-    BlockRef, BooleanRef, DefaultExperiment, EnumRef, Enumeration, IntegerRef, ModelInfo, Port, RealRef,
-    TableBuilder, Vec3Ref, Vec6Ref,
+    BlockRef, BooleanRef, DefaultExperiment, EnumRef, IntegerRef, ModelInfo, Port, RealRef, TableBuilder,
+    Vec3Ref, Vec6Ref,
 };
 
 /// Current values of all variables of an instance, indexed by value reference.
@@ -45,9 +45,9 @@ impl Values {
 
     /// The variant an enumeration variable holds. The shell admits only declared items,
     /// so the error is for values that reached the store some other way.
-    pub fn enumeration<E: Enumeration>(&self, port: EnumRef<E>) -> Result<E, String> {
+    pub fn enumeration<E: Copy + PartialEq>(&self, port: EnumRef<E>) -> Result<E, String> {
         let code = self.data[port.0 as usize] as i32;
-        E::from_code(code).ok_or_else(|| format!("{code} is not an item of {}", E::TYPE_NAME))
+        port.1.variant(code).ok_or_else(|| format!("{code} is not an item of {}", port.1.type_name))
     }
 
     pub fn vec3(&self, port: Vec3Ref) -> Vector3<f64> {

@@ -14,7 +14,6 @@
 
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::OnceLock;
 
 use fmi_sys::fmi3 as sys3;
 
@@ -22,11 +21,11 @@ use super::{
     fail, fmu_state, free_instance, register, slice, slice_mut, string, with_component, Component,
     MasterLogger, MAX_INSTANCES,
 };
-use crate::fmi::instance::{FmuType, Slave};
-use crate::fmi::layout::{Form, Layout};
-use crate::fmi::logger::{Category, Logger};
-use crate::fmi::model_description3::instantiation_token;
-use crate::fmi::{FmiResult, ModelEntry, Status};
+use crate::instance::{FmuType, Slave};
+use crate::layout::{Form, Layout};
+use crate::logger::{Category, Logger};
+use crate::model_description3::instantiation_token;
+use crate::{Catalogue, FmiResult, ModelEntry, Status};
 
 type Instance = sys3::fmi3Instance;
 type Vr = sys3::fmi3ValueReference;
@@ -43,17 +42,17 @@ pub(super) const fn status3(s: Status) -> sys3::fmi3Status {
 }
 
 /// One FMI 3.0 description this library serves: a model in one form.
-struct Fmi3Model {
+pub(crate) struct Fmi3Model {
     token: String,
     entry: &'static ModelEntry,
     layout: Layout,
 }
 
 /// Every model of the catalogue in both forms, made once on the first instantiation.
-fn fmi3_models() -> &'static [Fmi3Model] {
-    static MODELS: OnceLock<Vec<Fmi3Model>> = OnceLock::new();
-    MODELS.get_or_init(|| {
-        crate::catalogue()
+fn fmi3_models(catalogue: &'static Catalogue) -> &'static [Fmi3Model] {
+    catalogue.fmi3.get_or_init(|| {
+        catalogue
+            .entries()
             .iter()
             .flat_map(|entry| {
                 let info = (entry.info)();
@@ -101,6 +100,7 @@ pub extern "C" fn fmi3GetVersion() -> *const c_char {
 /// # Safety
 /// The strings must be null or NUL-terminated.
 unsafe fn instantiate(
+    catalogue: &'static Catalogue,
     function: &str,
     instance_name: sys3::fmi3String,
     token: sys3::fmi3String,
@@ -135,7 +135,7 @@ unsafe fn instantiate(
             Ok(t) => t,
             Err(e) => return refuse(e.message),
         };
-        let Some(model) = fmi3_models().iter().find(|m| m.token == token) else {
+        let Some(model) = fmi3_models(catalogue).iter().find(|m| m.token == token) else {
             return refuse(format!(
                 "instantiationToken {token} matches none of this library's FMI 3.0 model descriptions; \
                  the modelDescription.xml does not belong to this binary"
@@ -151,10 +151,12 @@ unsafe fn instantiate(
     result.unwrap_or(std::ptr::null_mut())
 }
 
+/// fmi3InstantiateModelExchange of a model of `catalogue`; [`crate::export_fmus`] exports it.
+///
 /// # Safety
 /// Pointers as in the FMI 3.0 standard; null pointers are refused.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3InstantiateModelExchange(
+pub unsafe fn instantiate_model_exchange(
+    catalogue: &'static Catalogue,
     instance_name: sys3::fmi3String,
     instantiation_token: sys3::fmi3String,
     _resource_path: sys3::fmi3String,
@@ -165,6 +167,7 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
 ) -> Instance {
     unsafe {
         instantiate(
+            catalogue,
             "fmi3InstantiateModelExchange",
             instance_name,
             instantiation_token,
@@ -177,10 +180,12 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
     }
 }
 
+/// fmi3InstantiateCoSimulation of a model of `catalogue`; [`crate::export_fmus`] exports it.
+///
 /// # Safety
 /// Pointers as in the FMI 3.0 standard; null pointers are refused.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
+pub unsafe fn instantiate_co_simulation(
+    catalogue: &'static Catalogue,
     instance_name: sys3::fmi3String,
     instantiation_token: sys3::fmi3String,
     _resource_path: sys3::fmi3String,
@@ -210,6 +215,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     };
     unsafe {
         instantiate(
+            catalogue,
             "fmi3InstantiateCoSimulation",
             instance_name,
             instantiation_token,
@@ -222,12 +228,13 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     }
 }
 
-/// Scheduled execution is not provided: no instance, and a log line saying so.
+/// fmi3InstantiateScheduledExecution, which is not provided: no instance, and a log line
+/// saying so; [`crate::export_fmus`] exports it.
 ///
 /// # Safety
 /// Pointers as in the FMI 3.0 standard.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
+pub unsafe fn instantiate_scheduled_execution(
+    catalogue: &'static Catalogue,
     instance_name: sys3::fmi3String,
     instantiation_token: sys3::fmi3String,
     _resource_path: sys3::fmi3String,
@@ -241,6 +248,7 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
 ) -> Instance {
     unsafe {
         instantiate(
+            catalogue,
             "fmi3InstantiateScheduledExecution",
             instance_name,
             instantiation_token,
@@ -969,9 +977,6 @@ pub unsafe extern "C" fn fmi3DoStep(
 const _: () = {
     let _: sys3::fmi3GetVersionTYPE = Some(fmi3GetVersion);
     let _: sys3::fmi3SetDebugLoggingTYPE = Some(fmi3SetDebugLogging);
-    let _: sys3::fmi3InstantiateModelExchangeTYPE = Some(fmi3InstantiateModelExchange);
-    let _: sys3::fmi3InstantiateCoSimulationTYPE = Some(fmi3InstantiateCoSimulation);
-    let _: sys3::fmi3InstantiateScheduledExecutionTYPE = Some(fmi3InstantiateScheduledExecution);
     let _: sys3::fmi3FreeInstanceTYPE = Some(fmi3FreeInstance);
     let _: sys3::fmi3EnterInitializationModeTYPE = Some(fmi3EnterInitializationMode);
     let _: sys3::fmi3ExitInitializationModeTYPE = Some(fmi3ExitInitializationMode);

@@ -6,7 +6,6 @@
 //! ([`RealRef`], [`Vec6Ref`], [`EnumRef`], …), which the model keeps in its `Ports` struct
 //! and reads its values through. Nothing here knows what the variables mean.
 
-use std::marker::PhantomData;
 use std::ops::Range;
 
 use super::jacobian::DerivativeIndex;
@@ -44,7 +43,7 @@ pub enum Kind {
     },
     Integer,
     Boolean,
-    /// An enumeration of a Rust enum (see [`EnumerationType`]).
+    /// An enumeration over a Rust enum (see [`Enumeration`]).
     Enumeration(EnumerationType),
 }
 
@@ -58,8 +57,11 @@ pub struct EnumerationType {
 }
 
 impl EnumerationType {
-    pub fn of<E: Enumeration>() -> Self {
-        Self { name: E::TYPE_NAME, items: E::ITEMS.iter().map(|(_, n, d)| (*n, *d)).collect() }
+    pub fn of<E>(enumeration: &Enumeration<E>) -> Self {
+        Self {
+            name: enumeration.type_name,
+            items: enumeration.items.iter().map(|(_, n, d)| (*n, *d)).collect(),
+        }
     }
 
     pub fn contains(&self, value: i32) -> bool {
@@ -74,23 +76,39 @@ impl EnumerationType {
     }
 }
 
-/// A Rust enum exposed as an FMI enumeration: its items are listed once, here, and their
-/// codes (1, 2, …), the model description's `TypeDefinitions` and the shell's range
-/// check all follow from the list.
-pub trait Enumeration: Copy + PartialEq + Send + Sync + 'static {
+/// A Rust enum exposed as an FMI enumeration, as data: its items are listed once, here,
+/// and their codes (1, 2, …), the model description's `TypeDefinitions` and the shell's
+/// range check all follow from the list. The enum may live in any crate:
+///
+/// ```
+/// # use fmu_shell::Enumeration;
+/// #[derive(Clone, Copy, PartialEq)]
+/// enum Method { Rk4, Dopri45 }
+/// const METHOD: Enumeration<Method> = Enumeration {
+///     type_name: "IntegrationMethod",
+///     items: &[(Method::Rk4, "rk4", "classical Runge-Kutta"), (Method::Dopri45, "dopri45", "Dormand-Prince 5(4)")],
+/// };
+/// assert_eq!(METHOD.code(Method::Dopri45), 2);
+/// assert!(METHOD.variant(3).is_none());
+/// ```
+#[derive(Debug)]
+pub struct Enumeration<E: 'static> {
     /// The `SimpleType` name in the model description.
-    const TYPE_NAME: &'static str;
+    pub type_name: &'static str,
     /// (variant, item name, item description), in the order of their codes 1, 2, ….
-    const ITEMS: &'static [(Self, &'static str, &'static str)];
+    pub items: &'static [(E, &'static str, &'static str)],
+}
 
-    /// The FMI value of this variant; 0 (no item) for a variant missing from `ITEMS`.
-    fn code(self) -> i32 {
-        Self::ITEMS.iter().position(|(variant, _, _)| *variant == self).map_or(0, |i| i as i32 + 1)
+impl<E: Copy + PartialEq> Enumeration<E> {
+    /// The FMI value of `variant`; 0 (no item) for a variant missing from the items.
+    pub fn code(&self, variant: E) -> i32 {
+        self.items.iter().position(|(v, _, _)| *v == variant).map_or(0, |i| i as i32 + 1)
     }
 
-    fn from_code(code: i32) -> Option<Self> {
+    /// The variant of an FMI value, if it is an item's.
+    pub fn variant(&self, code: i32) -> Option<E> {
         let index = usize::try_from(code).ok()?.checked_sub(1)?;
-        Self::ITEMS.get(index).map(|(variant, _, _)| *variant)
+        self.items.get(index).map(|(variant, _, _)| *variant)
     }
 }
 
@@ -229,9 +247,9 @@ pub struct BlockRef {
     pub len: u32,
 }
 
-/// The value reference of an Enumeration variable of the Rust enum `E`.
+/// The value reference of an Enumeration variable of the Rust enum `E`, with its items.
 #[derive(Debug)]
-pub struct EnumRef<E>(pub u32, PhantomData<fn() -> E>);
+pub struct EnumRef<E: 'static>(pub u32, pub &'static Enumeration<E>);
 
 impl<E> Clone for EnumRef<E> {
     fn clone(&self) -> Self {
@@ -380,10 +398,16 @@ impl TableBuilder {
         BooleanRef(self.parameter(name, Kind::Boolean, start, ANY, what))
     }
 
-    /// An enumeration parameter; its type and items come from `E`.
-    pub fn enumeration<E: Enumeration>(&mut self, name: &str, start: E, what: &str) -> EnumRef<E> {
-        let kind = Kind::Enumeration(EnumerationType::of::<E>());
-        EnumRef(self.parameter(name, kind, start.code() as f64, ANY, what), PhantomData)
+    /// An enumeration parameter of the type and items of `enumeration`.
+    pub fn enumeration<E: Copy + PartialEq>(
+        &mut self,
+        name: &str,
+        enumeration: &'static Enumeration<E>,
+        start: E,
+        what: &str,
+    ) -> EnumRef<E> {
+        let kind = Kind::Enumeration(EnumerationType::of(enumeration));
+        EnumRef(self.parameter(name, kind, enumeration.code(start) as f64, ANY, what), enumeration)
     }
 
     /// A continuous Real input with start value 0.

@@ -75,7 +75,7 @@ fn render(info: &ModelInfo, guid: &str) -> String {
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         x,
-        "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{}\"\n  guid=\"{guid}\"\n  description=\"{}\"\n  generationTool=\"rov-fmu {}\"\n  variableNamingConvention=\"structured\"\n  numberOfEventIndicators=\"{}\">",
+        "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{}\"\n  guid=\"{guid}\"\n  description=\"{}\"\n  generationTool=\"fmu-shell {}\"\n  variableNamingConvention=\"structured\"\n  numberOfEventIndicators=\"{}\">",
         escape(info.model_name),
         escape(info.description),
         env!("CARGO_PKG_VERSION"),
@@ -221,7 +221,7 @@ fn render(info: &ModelInfo, guid: &str) -> String {
         // Calculated outputs are the initial unknowns. During initialization the states are
         // not known yet: they follow from the parameters, so an unknown depends on the
         // inputs it depends on in continuous time and on the parameters, never on an input
-        // it does not read (a plant's state output does not wait for the controller's τ).
+        // it does not read (a state output does not wait for an input that only drives it).
         let parameters: Vec<usize> = (0..info.variables.len())
             .filter(|&i| info.variables[i].causality == Causality::Parameter)
             .collect();

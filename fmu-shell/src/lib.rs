@@ -1,0 +1,225 @@
+//! fmu-shell: models written in plain Rust, exported as FMI 2.0 and FMI 3.0 FMUs
+//! (co-simulation and model exchange) from one shared library.
+//!
+//! A model implements [`Model`]: it declares its variables once in a [`TableBuilder`] and
+//! says what to do with them. One line in the library crate, [`export_fmus!`], exports every
+//! model: the C entry points of both standards and the [`Catalogue`] they find models in.
+//! The model descriptions come from the same tables ([`model_description_xml`],
+//! [`model_description3_xml`]).
+//!
+//! The layers, downhill: the C ABI shell ([`abi`] and its FMI 3.0 half, the only code with
+//! `unsafe`: pointers to slices, the panic guard, errors to statuses and log lines), the FMI
+//! 3.0 layouts of value references ([`layout`]), the generic instance ([`instance`]: state
+//! machines, argument checks, bounds, finiteness and work limits), the model interface
+//! ([`model`]) and the variable tables ([`variables`]). It knows nothing of the models it
+//! serves.
+
+#![deny(unsafe_code)]
+// `!(x > 0.0)` is deliberate throughout: it refuses NaN together with out-of-range values.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+#[allow(unsafe_code)]
+pub mod abi;
+pub mod instance;
+pub mod jacobian;
+pub mod layout;
+pub mod logger;
+pub mod model;
+pub mod model_description;
+pub mod model_description3;
+pub mod serialization;
+pub mod variables;
+
+pub use instance::{FmuType, Instance, Slave};
+pub use jacobian::{DerivativeIndex, Jacobian};
+pub use logger::Logger;
+pub use model::{definition, Definition, EventUpdate, Model, Values};
+pub use model_description::model_description_xml;
+pub use model_description3::{instantiation_token, model_description3_xml};
+pub use variables::{
+    BlockRef, BooleanRef, Bounds, Components, DefaultExperiment, EnumRef, Enumeration, IntegerRef, ModelInfo,
+    Port, RealRef, TableBuilder, Vec3Ref, Vec6Ref, ANY, NON_NEGATIVE, POSITIVE,
+};
+
+/// fmi2Status, with the standard's numeric values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+    Pending = 5,
+}
+
+/// A call that did not succeed: the status it returns and why, for the log.
+/// This is the one error type of the FMI layer; the ABI shell turns it into a status
+/// and a log line in one place.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FmiError {
+    pub status: Status,
+    pub message: String,
+}
+
+impl FmiError {
+    pub fn new(status: Status, message: impl Into<String>) -> Self {
+        Self { status, message: message.into() }
+    }
+}
+
+pub type FmiResult<T = Status> = Result<T, FmiError>;
+
+/// The FMI bindings the exported functions are typed with, for [`export_fmus!`].
+pub use fmi_sys;
+
+/// How the shell creates an instance of one model.
+#[derive(Clone, Copy)]
+pub struct ModelEntry {
+    pub info: fn() -> &'static ModelInfo,
+    pub create: fn(Logger, FmuType) -> Box<dyn Slave>,
+}
+
+impl ModelEntry {
+    pub const fn of<M: Model>() -> Self {
+        Self { info: M::info, create: create::<M> }
+    }
+}
+
+fn create<M: Model>(logger: Logger, fmu_type: FmuType) -> Box<dyn Slave> {
+    Box::new(Instance::<M>::of_type(logger, fmu_type))
+}
+
+/// Every model one library exports, as [`export_fmus!`] declares them: fmi2Instantiate finds
+/// a model by its GUID, fmi3Instantiate* by its instantiation token.
+pub struct Catalogue {
+    entries: &'static [ModelEntry],
+    /// The FMI 3.0 descriptions of every entry, made on the first fmi3Instantiate*.
+    fmi3: std::sync::OnceLock<Vec<abi::fmi3::Fmi3Model>>,
+}
+
+impl Catalogue {
+    pub const fn new(entries: &'static [ModelEntry]) -> Self {
+        Self { entries, fmi3: std::sync::OnceLock::new() }
+    }
+
+    pub fn entries(&self) -> &'static [ModelEntry] {
+        self.entries
+    }
+}
+
+/// Exports models from the library crate it is called in, once per library:
+///
+/// ```ignore
+/// fmu_shell::export_fmus!(BouncingBall, VanDerPol);
+/// ```
+///
+/// defines `pub static CATALOGUE` (the models, in this order) and the instantiation entry
+/// points of FMI 2.0 and FMI 3.0 (fmi2Instantiate, fmi3InstantiateModelExchange,
+/// fmi3InstantiateCoSimulation, fmi3InstantiateScheduledExecution), which find the model
+/// in it. Every other FMI function is exported by this crate itself; none needs to know
+/// the models. The crate must be built as a `cdylib` for a master to load it.
+#[macro_export]
+macro_rules! export_fmus {
+    ($($model:ty),+ $(,)?) => {
+        /// Every model this library exports, in the order of [`fmu_shell::export_fmus!`].
+        pub static CATALOGUE: $crate::Catalogue =
+            $crate::Catalogue::new(&[$($crate::ModelEntry::of::<$model>()),+]);
+
+        /// # Safety
+        /// Pointers as in the FMI 2.0 standard; null pointers are refused.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2Instantiate(
+            instance_name: $crate::fmi_sys::fmi2::fmi2String,
+            fmu_type: $crate::fmi_sys::fmi2::fmi2Type,
+            guid: $crate::fmi_sys::fmi2::fmi2String,
+            resource_location: $crate::fmi_sys::fmi2::fmi2String,
+            functions: *const $crate::fmi_sys::fmi2::fmi2CallbackFunctions,
+            visible: $crate::fmi_sys::fmi2::fmi2Boolean,
+            logging_on: $crate::fmi_sys::fmi2::fmi2Boolean,
+        ) -> $crate::fmi_sys::fmi2::fmi2Component {
+            unsafe {
+                $crate::abi::instantiate(
+                    &CATALOGUE, instance_name, fmu_type, guid, resource_location, functions, visible, logging_on,
+                )
+            }
+        }
+
+        /// # Safety
+        /// Pointers as in the FMI 3.0 standard; null pointers are refused.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3InstantiateModelExchange(
+            instance_name: $crate::fmi_sys::fmi3::fmi3String,
+            instantiation_token: $crate::fmi_sys::fmi3::fmi3String,
+            resource_path: $crate::fmi_sys::fmi3::fmi3String,
+            visible: $crate::fmi_sys::fmi3::fmi3Boolean,
+            logging_on: $crate::fmi_sys::fmi3::fmi3Boolean,
+            instance_environment: $crate::fmi_sys::fmi3::fmi3InstanceEnvironment,
+            log_message: $crate::fmi_sys::fmi3::fmi3LogMessageCallback,
+        ) -> $crate::fmi_sys::fmi3::fmi3Instance {
+            unsafe {
+                $crate::abi::fmi3::instantiate_model_exchange(
+                    &CATALOGUE, instance_name, instantiation_token, resource_path, visible, logging_on,
+                    instance_environment, log_message,
+                )
+            }
+        }
+
+        /// # Safety
+        /// Pointers as in the FMI 3.0 standard; null pointers are refused.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
+            instance_name: $crate::fmi_sys::fmi3::fmi3String,
+            instantiation_token: $crate::fmi_sys::fmi3::fmi3String,
+            resource_path: $crate::fmi_sys::fmi3::fmi3String,
+            visible: $crate::fmi_sys::fmi3::fmi3Boolean,
+            logging_on: $crate::fmi_sys::fmi3::fmi3Boolean,
+            event_mode_used: $crate::fmi_sys::fmi3::fmi3Boolean,
+            early_return_allowed: $crate::fmi_sys::fmi3::fmi3Boolean,
+            required_intermediate_variables: *const $crate::fmi_sys::fmi3::fmi3ValueReference,
+            n_required_intermediate_variables: usize,
+            instance_environment: $crate::fmi_sys::fmi3::fmi3InstanceEnvironment,
+            log_message: $crate::fmi_sys::fmi3::fmi3LogMessageCallback,
+            intermediate_update: $crate::fmi_sys::fmi3::fmi3IntermediateUpdateCallback,
+        ) -> $crate::fmi_sys::fmi3::fmi3Instance {
+            unsafe {
+                $crate::abi::fmi3::instantiate_co_simulation(
+                    &CATALOGUE, instance_name, instantiation_token, resource_path, visible, logging_on,
+                    event_mode_used, early_return_allowed, required_intermediate_variables,
+                    n_required_intermediate_variables, instance_environment, log_message, intermediate_update,
+                )
+            }
+        }
+
+        /// # Safety
+        /// Pointers as in the FMI 3.0 standard.
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
+            instance_name: $crate::fmi_sys::fmi3::fmi3String,
+            instantiation_token: $crate::fmi_sys::fmi3::fmi3String,
+            resource_path: $crate::fmi_sys::fmi3::fmi3String,
+            visible: $crate::fmi_sys::fmi3::fmi3Boolean,
+            logging_on: $crate::fmi_sys::fmi3::fmi3Boolean,
+            instance_environment: $crate::fmi_sys::fmi3::fmi3InstanceEnvironment,
+            log_message: $crate::fmi_sys::fmi3::fmi3LogMessageCallback,
+            clock_update: $crate::fmi_sys::fmi3::fmi3ClockUpdateCallback,
+            lock_preemption: $crate::fmi_sys::fmi3::fmi3LockPreemptionCallback,
+            unlock_preemption: $crate::fmi_sys::fmi3::fmi3UnlockPreemptionCallback,
+        ) -> $crate::fmi_sys::fmi3::fmi3Instance {
+            unsafe {
+                $crate::abi::fmi3::instantiate_scheduled_execution(
+                    &CATALOGUE, instance_name, instantiation_token, resource_path, visible, logging_on,
+                    instance_environment, log_message, clock_update, lock_preemption, unlock_preemption,
+                )
+            }
+        }
+
+        // The exports have exactly the standard's function types.
+        const _: () = {
+            let _: $crate::fmi_sys::fmi2::fmi2InstantiateTYPE = Some(fmi2Instantiate);
+            let _: $crate::fmi_sys::fmi3::fmi3InstantiateModelExchangeTYPE = Some(fmi3InstantiateModelExchange);
+            let _: $crate::fmi_sys::fmi3::fmi3InstantiateCoSimulationTYPE = Some(fmi3InstantiateCoSimulation);
+            let _: $crate::fmi_sys::fmi3::fmi3InstantiateScheduledExecutionTYPE =
+                Some(fmi3InstantiateScheduledExecution);
+        };
+    };
+}

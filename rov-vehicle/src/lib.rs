@@ -1,0 +1,20 @@
+//! rov-vehicle: an underwater vehicle's equations and the laws that steer it, in plain Rust
+//! that knows nothing of FMI. Each function cites the equation of the repository's
+//! docs/model.md and docs/actuators.md it implements (E1–E13), and Fossen's or the paper's.
+//!
+//! - [`physics`]: the 6-DOF equations of motion (E1–E6), the ocean current in them (E9),
+//!   their Jacobian (E13), and the integrators.
+//! - [`control`]: the tracking laws LSM (E7) and MCSMC (E8).
+//! - [`sources`]: the reference trajectory, the disturbance and the ocean current (E10).
+//! - [`actuators`]: thruster allocation (E11), limits (E12) and dynamics.
+//! - [`math`]: the elementary functions, the same bits on every platform.
+
+#![forbid(unsafe_code)]
+// `!(x > 0.0)` is deliberate throughout: it refuses NaN together with out-of-range values.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+pub mod actuators;
+pub mod control;
+pub mod math;
+pub mod physics;
+pub mod sources;
