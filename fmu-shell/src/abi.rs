@@ -20,7 +20,7 @@ use std::sync::Mutex;
 use fmi_sys::fmi2 as sys;
 use fmi_sys::fmi3 as sys3;
 
-use super::instance::{FmuType, Slave, StatusKind, StatusValue};
+use super::instance::{Call, FmiVersion, FmuType, Slave, StatusKind, StatusValue};
 use super::layout::Layout;
 use super::logger::{Category, Logger};
 use super::{Catalogue, FmiError, FmiResult, Status};
@@ -360,7 +360,10 @@ pub unsafe fn instantiate(
                 "GUID {guid} matches none of this library's models; the modelDescription.xml does not belong to this binary"
             ));
         };
-        match register(Component { slave: (entry.create)(logger.clone(), fmu_type), layout: None }) {
+        match register(Component {
+            slave: (entry.create)(logger.clone(), fmu_type, FmiVersion::Fmi2),
+            layout: None,
+        }) {
             Ok(handle) => handle,
             Err(_) => refuse(format!("this process already holds {MAX_INSTANCES} instances")),
         }
@@ -623,12 +626,8 @@ mod fmu_state {
 
     /// # Safety
     /// `state` must be null or point at a state pointer.
-    pub(super) unsafe fn free(
-        s: &mut dyn Slave,
-        function: &str,
-        state: *mut *mut std::ffi::c_void,
-    ) -> FmiResult {
-        s.fmu_state_allowed(function)?;
+    pub(super) unsafe fn free(s: &mut dyn Slave, state: *mut *mut std::ffi::c_void) -> FmiResult {
+        s.fmu_state_allowed(Call::FreeFmuState)?;
         if state.is_null() {
             return Err(fail("FMUstate is a null pointer"));
         }
@@ -723,7 +722,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: sys::fmi2Component,
     state: *mut sys::fmi2FMUstate,
 ) -> sys::fmi2Status {
-    with_instance(c, "fmi2FreeFMUstate", |s| unsafe { fmu_state::free(s, "fmi2FreeFMUstate", state) })
+    with_instance(c, "fmi2FreeFMUstate", |s| unsafe { fmu_state::free(s, state) })
 }
 
 fn unsupported(c: sys::fmi2Component, function: &str, why: &str) -> sys::fmi2Status {

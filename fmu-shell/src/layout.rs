@@ -236,7 +236,7 @@ impl Layout {
                 Target::EventIndicators { first, len } => {
                     if indicators.is_empty() {
                         indicators = vec![0.0; slave.info().event_indicators];
-                        slave.get_event_indicators(&mut indicators)?;
+                        slave.event_indicator_values(&mut indicators)?;
                     }
                     out.copy_from_slice(&indicators[first..first + len]);
                 }

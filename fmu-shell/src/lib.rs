@@ -30,7 +30,7 @@ pub mod model_description3;
 pub mod serialization;
 pub mod variables;
 
-pub use instance::{FmuType, Instance, Slave};
+pub use instance::{Call, FmiVersion, FmuType, Instance, Slave};
 pub use jacobian::{DerivativeIndex, Jacobian};
 pub use logger::Logger;
 pub use model::{definition, Definition, EventUpdate, Model, Values};
@@ -76,7 +76,7 @@ pub use fmi_sys;
 #[derive(Clone, Copy)]
 pub struct ModelEntry {
     pub info: fn() -> &'static ModelInfo,
-    pub create: fn(Logger, FmuType) -> Box<dyn Slave>,
+    pub create: fn(Logger, FmuType, FmiVersion) -> Box<dyn Slave>,
 }
 
 impl ModelEntry {
@@ -85,8 +85,8 @@ impl ModelEntry {
     }
 }
 
-fn create<M: Model>(logger: Logger, fmu_type: FmuType) -> Box<dyn Slave> {
-    Box::new(Instance::<M>::of_type(logger, fmu_type))
+fn create<M: Model>(logger: Logger, fmu_type: FmuType, version: FmiVersion) -> Box<dyn Slave> {
+    Box::new(Instance::<M>::with_version(logger, fmu_type, version))
 }
 
 /// Every model one library exports, as [`export_fmus!`] declares them: fmi2Instantiate finds

@@ -214,7 +214,16 @@ pub trait Model: Sized + Send + Clone + 'static {
         Vec::new()
     }
 
-    /// Puts back what `save_state` returned, into a model just made by `initialize`.
+    /// [`Model::save_state`] into `out`, which it replaces. The shell keeps this before
+    /// every step of a model with a state ([`Model::HAS_STATE`]), to undo a step whose
+    /// outputs are not finite (a model that saves no numbers is cloned instead): a model
+    /// whose state is a few numbers writes them here without allocating.
+    fn save_state_into(&self, out: &mut Vec<f64>) {
+        *out = self.save_state();
+    }
+
+    /// Puts back what `save_state` returned, into a model of the same parameters: one just
+    /// made by `initialize`, or one that has stepped since the state was saved.
     fn restore_state(&mut self, saved: &[f64]) -> Result<(), String> {
         if saved.is_empty() {
             Ok(())

@@ -145,7 +145,14 @@ impl Model for Current {
 
     /// [V, time, words drawn].
     fn save_state(&self) -> Vec<f64> {
-        vec![self.law.speed, self.time, self.law.draws() as f64]
+        let mut saved = Vec::with_capacity(3);
+        self.save_state_into(&mut saved);
+        saved
+    }
+
+    fn save_state_into(&self, out: &mut Vec<f64>) {
+        out.clear();
+        out.extend([self.law.speed, self.time, self.law.draws() as f64]);
     }
 
     fn restore_state(&mut self, saved: &[f64]) -> Result<(), String> {

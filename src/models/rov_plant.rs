@@ -215,10 +215,16 @@ impl Model for RovPlant {
 
     /// [η; ν], the integrator's proposed step and its evaluation count.
     fn save_state(&self) -> Vec<f64> {
-        let mut saved: Vec<f64> = self.state.iter().copied().collect();
-        saved.push(self.integrator.proposed_step);
-        saved.push(self.integrator.rhs_evaluations as f64);
+        let mut saved = Vec::with_capacity(14);
+        self.save_state_into(&mut saved);
         saved
+    }
+
+    fn save_state_into(&self, out: &mut Vec<f64>) {
+        out.clear();
+        out.extend_from_slice(self.state.as_slice());
+        out.push(self.integrator.proposed_step);
+        out.push(self.integrator.rhs_evaluations as f64);
     }
 
     fn restore_state(&mut self, saved: &[f64]) -> Result<(), String> {

@@ -188,7 +188,14 @@ impl Model for Thrusters {
     }
 
     fn save_state(&self) -> Vec<f64> {
-        self.state.iter().flat_map(|x| x.iter().copied()).collect()
+        let mut saved = Vec::with_capacity(STATES);
+        self.save_state_into(&mut saved);
+        saved
+    }
+
+    fn save_state_into(&self, out: &mut Vec<f64>) {
+        out.clear();
+        out.extend(self.state.iter().flat_map(|x| x.iter().copied()));
     }
 
     fn restore_state(&mut self, saved: &[f64]) -> Result<(), String> {

@@ -21,7 +21,7 @@ use super::{
     fail, fmu_state, free_instance, register, slice, slice_mut, string, with_component, Component,
     MasterLogger, MAX_INSTANCES,
 };
-use crate::instance::{FmuType, Slave};
+use crate::instance::{FmiVersion, FmuType, Slave};
 use crate::layout::{Form, Layout};
 use crate::logger::{Category, Logger};
 use crate::model_description3::instantiation_token;
@@ -141,8 +141,10 @@ unsafe fn instantiate(
                  the modelDescription.xml does not belong to this binary"
             ));
         };
-        let component =
-            Component { slave: (model.entry.create)(logger.clone(), fmu_type), layout: Some(&model.layout) };
+        let component = Component {
+            slave: (model.entry.create)(logger.clone(), fmu_type, FmiVersion::Fmi3),
+            layout: Some(&model.layout),
+        };
         match register(component) {
             Ok(handle) => handle,
             Err(_) => refuse(format!("this process already holds {MAX_INSTANCES} instances")),
@@ -612,9 +614,7 @@ pub unsafe extern "C" fn fmi3FreeFMUState(
     instance: Instance,
     state: *mut sys3::fmi3FMUState,
 ) -> sys3::fmi3Status {
-    with_instance(instance, "fmi3FreeFMUState", |s, _| unsafe {
-        fmu_state::free(s, "fmi3FreeFMUState", state)
-    })
+    with_instance(instance, "fmi3FreeFMUState", |s, _| unsafe { fmu_state::free(s, state) })
 }
 
 /// # Safety

@@ -78,6 +78,22 @@ impl<E: std::fmt::Display> std::fmt::Display for StepFailure<E> {
     }
 }
 
+/// The Dormand–Prince step-size factor clamp(0.9 ‖err‖^(−1/5), 0.2, 5) (docs/model.md §3)
+/// for a finite error norm. Where the clamp decides, the power is not computed: for
+/// ‖err‖ ≤ 1.8·10⁻⁴ the unclamped factor is at least 5.05 and for ‖err‖ ≥ 1900 at most
+/// 0.199, margins far wider than the power's rounding, so the result is the same to the
+/// bit as the formula's, and most sub-steps of a smooth plant skip the power.
+#[inline]
+fn step_factor(norm: f64) -> f64 {
+    if norm <= 1.8e-4 {
+        5.0
+    } else if norm >= 1900.0 {
+        0.2
+    } else {
+        (0.9 * math::powf(norm, -0.2)).clamp(0.2, 5.0)
+    }
+}
+
 /// A one-step integrator with the little state it carries between calls.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Integrator {
@@ -213,7 +229,7 @@ impl Integrator {
             if !norm.is_finite() {
                 return Err(StepFailure::NonFinite);
             }
-            let factor = if norm == 0.0 { 5.0 } else { (0.9 * math::powf(norm, -0.2)).clamp(0.2, 5.0) };
+            let factor = step_factor(norm);
             if norm <= 1.0 {
                 x = x_new;
                 k1 = k7;
@@ -244,6 +260,23 @@ impl Integrator {
 #[allow(clippy::disallowed_methods)]
 mod tests {
     use super::*;
+
+    /// The shortcut gives the formula's bits wherever it is taken, and the formula elsewhere.
+    #[test]
+    fn step_factor_is_the_clamped_power_to_the_bit() {
+        let formula =
+            |norm: f64| if norm == 0.0 { 5.0 } else { (0.9 * math::powf(norm, -0.2)).clamp(0.2, 5.0) };
+        let mut norm = 1e-300;
+        while norm < 1e300 {
+            assert_eq!(step_factor(norm).to_bits(), formula(norm).to_bits(), "at {norm:e}");
+            norm *= 1.001;
+        }
+        for norm in [0.0, 1.8e-4, 1.9e-4, 1.8896e-4, 1845.0, 1846.0, 1900.0, 1.0] {
+            assert_eq!(step_factor(norm).to_bits(), formula(norm).to_bits(), "at {norm:e}");
+        }
+        assert_eq!(step_factor(0.0), 5.0);
+        assert!(step_factor(1.0) == 0.9);
+    }
     use nalgebra::Vector2;
 
     fn oscillator(x: &Vector2<f64>) -> Result<Vector2<f64>, ()> {

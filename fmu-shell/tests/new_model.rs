@@ -1,16 +1,19 @@
 //! A model declared outside the crate, the way a new FMU is written: one struct, its
 //! ports stated once, `initialize`, `evaluate` and `step`. The shell gives it the model
-//! description, bounds, the state machine and the finiteness checks without a line more.
+//! description, bounds, the state machine and the finiteness checks without a line more;
+//! a step whose result is not finite is undone, whether the model tells its state in
+//! numbers (`save_state`) or not.
 
-use rov_fmu::fmi::variables::Causality;
-use rov_fmu::fmi::{
+use fmu_shell::variables::Causality;
+use fmu_shell::{
     model_description_xml, DefaultExperiment, Instance, Logger, Model, RealRef, Slave, Status, TableBuilder,
     Values, POSITIVE,
 };
 
-/// ẏ = u / T, integrated exactly over a step with the input held.
+/// ẏ = u / T, integrated exactly over a step with the input held; `SAVES` tells whether it
+/// says what its state is (`save_state`), so that the shell can undo a step without a clone.
 #[derive(Debug, Clone)]
-struct Integrator {
+struct Integrator<const SAVES: bool> {
     y: f64,
     time_constant: f64,
 }
@@ -21,7 +24,7 @@ struct Ports {
     time_constant: RealRef,
 }
 
-impl Model for Integrator {
+impl<const SAVES: bool> Model for Integrator<SAVES> {
     const NAME: &'static str = "Integrator";
     const DESCRIPTION: &'static str = "Integrator with time constant T";
     const DEFAULT_EXPERIMENT: DefaultExperiment =
@@ -51,17 +54,41 @@ impl Model for Integrator {
         self.y += u * h / self.time_constant;
         Ok(())
     }
+
+    fn save_state(&self) -> Vec<f64> {
+        if SAVES {
+            vec![self.y]
+        } else {
+            Vec::new()
+        }
+    }
+
+    fn restore_state(&mut self, saved: &[f64]) -> Result<(), String> {
+        match saved {
+            [y] if SAVES => {
+                self.y = *y;
+                Ok(())
+            }
+            [] if !SAVES => Ok(()),
+            _ => Err(format!("an integrator state is one number, got {saved:?}")),
+        }
+    }
 }
 
 #[test]
 fn a_model_declared_in_a_few_lines_gets_the_whole_shell() {
-    let info = Integrator::info();
+    the_whole_shell::<true>();
+    the_whole_shell::<false>();
+}
+
+fn the_whole_shell<const SAVES: bool>() {
+    let info = Integrator::<SAVES>::info();
     let xml = model_description_xml(info);
     assert!(xml.contains(r#"name="T""#) && xml.contains(r#"min="2.2250738585072014e-308""#));
     let vr = |name: &str| info.by_name(name).unwrap();
     assert_eq!(info.variables[vr("y") as usize].causality, Causality::Output);
 
-    let mut fmu = Instance::<Integrator>::new(Logger::silent());
+    let mut fmu = Instance::<Integrator<SAVES>>::new(Logger::silent());
     fmu.setup_experiment(None, 0.0, None).unwrap();
     fmu.enter_initialization_mode().unwrap();
     // The bound declared with T is enforced by the shell, with the bound in the message.
