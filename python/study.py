@@ -17,6 +17,7 @@ Run `i` is sample `i // len(controllers)` with controller `i % len(controllers)`
 controllers meet the same plants. The design is drawn from the seed alone, so every run is
 reproducible from (study file, run index). A study is checked against the scenario and the
 FMUs' model descriptions (their min and max) before any run starts; a mistake names the line.
+What the runs are made with: master_binary() (the Rust master, built) and default_fmus().
 """
 
 import dataclasses
@@ -24,6 +25,7 @@ import hashlib
 import json
 import math
 import pathlib
+import subprocess
 import tomllib
 import warnings
 import xml.etree.ElementTree as ElementTree
@@ -43,6 +45,25 @@ DESIGNS = ("sobol", "lhs", "random")
 # A normal distribution is cut at mean ± this many standard deviations, so its extremes can
 # be checked against the parameter's bounds.
 NORMAL_CUT = 3.0
+
+
+def master_binary():
+    """Builds the Rust master that runs a study's runs (release) and returns its path."""
+    subprocess.run(["cargo", "build", "--quiet", "--release", "-p", "rov-experiment"], cwd=ROOT, check=True)
+    meta = json.loads(subprocess.run(["cargo", "metadata", "--format-version", "1", "--no-deps"], cwd=ROOT,
+                                     check=True, capture_output=True, text=True).stdout)
+    return pathlib.Path(meta["target_directory"]) / "release" / "rov-experiment"
+
+
+def default_fmus():
+    """The packaged FMUs a study runs on: fmus/ (the main job's) or target/fmu/, built into
+    fmus/ if neither."""
+    for candidate in (ROOT / "fmus", ROOT / "target" / "fmu"):
+        if (candidate / "RovPlant.fmu").exists():
+            return candidate
+    subprocess.run(["cargo", "run", "--quiet", "--release", "-p", "fmu-build", "--", "--out", str(ROOT / "fmus")],
+                   cwd=ROOT, check=True)
+    return ROOT / "fmus"
 
 
 class StudyError(ValueError):

@@ -10,7 +10,9 @@ their content hash, so workers need no shared file system, only the same OS and
 architecture as this machine (Linux x86-64 here) and the same Python packages. A worker
 that dies has its batch re-run on another (Dask reschedules it). Each finished batch is
 written as one Parquet file under OUT/runs/, keyed by the run index (column `run`): an
-interrupted study resumes with the runs that are missing, none twice.
+interrupted study resumes with the runs that are missing, none twice (python/sweep_results.py
+keeps that folder). Then it writes the study's report (python/sweep_report.py) unless
+--no-report.
 """
 
 import argparse
@@ -27,40 +29,13 @@ import sys
 import tempfile
 import time
 
-import pyarrow as pa
-import pyarrow.parquet as pq
-
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import study as study_file  # noqa: E402
-
-ROOT = pathlib.Path(__file__).resolve().parents[1]
-
-METRICS = ["convergence_time", "recovery_time", "rms_position_error", "chattering_force", "chattering_moment",
-           "peak_force", "peak_moment", "peak_force_after_10s", "saturation_fraction", "thruster_energy",
-           "peak_thrust"]
-
-
-RUN_COLUMNS = [("run", pa.int64()), ("sample", pa.int64()), ("controller", pa.string()), ("step", pa.float64()),
-               ("stop", pa.float64())]
-
-
-def quantity_columns(quantity_names):
-    """A column per varied quantity, but for the step, which has its own."""
-    return [name for name in quantity_names if name not in dict(RUN_COLUMNS)]
-
-
-def schema(quantity_names):
-    """One row per run. Metrics the master could not take (no sample) are null."""
-    fields = list(RUN_COLUMNS)
-    fields += [(name, pa.float64()) for name in quantity_columns(quantity_names)]
-    fields += [("mismatch_level", pa.float64()), ("error", pa.string()), ("diverged", pa.bool_()),
-               ("diverged_time", pa.float64()), ("diverged_kind", pa.string()), ("diverged_reason", pa.string())]
-    fields += [(m, pa.float64()) for m in METRICS]
-    fields += [("max_error_steady_x", pa.float64()), ("max_error_steady_y", pa.float64()),
-               ("max_error_steady_z", pa.float64()), ("max_error_steady", pa.float64()),
-               ("steps", pa.int64()), ("fmu_calls", pa.int64()), ("wall_seconds", pa.float64()),
-               ("worker", pa.string())]
-    return pa.schema(fields)
+import sweep_report  # noqa: E402
+import sweep_results  # noqa: E402
+from study import default_fmus, master_binary  # noqa: E402
+# Also reached through this module by benches/sweep.py.
+from sweep_results import done_runs, read_results  # noqa: E402,F401
 
 
 @dataclasses.dataclass(frozen=True)
@@ -126,101 +101,10 @@ def run_batch(bundle, lines):
     return results
 
 
-def row(study, result):
-    """A batch-mode result as a Parquet row."""
-    run = result["run"]
-    sample, controller = study.sample_of(run)
-    line = study.run_line(run)
-    out = {"run": run, "sample": sample, "controller": controller, "step": line["step"], "stop": line["stop"],
-           "mismatch_level": study.mismatch_level(sample), "error": result.get("error"),
-           "worker": result.get("worker")}
-    for i, name in enumerate(study.names):
-        if name in quantity_columns([name]):
-            out[name] = float(study.values[sample, i])
-    diverged = result.get("diverged")
-    out["diverged"] = diverged is not None
-    out["diverged_time"] = diverged["time"] if diverged else None
-    out["diverged_kind"] = diverged["kind"] if diverged else None
-    out["diverged_reason"] = diverged["reason"] if diverged else None
-    metrics = result.get("metrics") or {}
-    for m in METRICS:
-        out[m] = metrics.get(m)
-    steady = metrics.get("max_error_steady") or [None] * 3
-    for axis, value in zip("xyz", steady):
-        out[f"max_error_steady_{axis}"] = value
-    finite = [v for v in steady if v is not None]
-    out["max_error_steady"] = max(finite) if len(finite) == 3 else None
-    for key in ("steps", "fmu_calls", "wall_seconds"):
-        out[key] = result.get(key)
-    return out
-
-
-def read_results(out):
-    """Every result written so far (empty table if none)."""
-    parts = sorted((pathlib.Path(out) / "runs").glob("*.parquet"))
-    if not parts:
-        return None
-    return pa.concat_tables([pq.read_table(p) for p in parts])
-
-
-def done_runs(out):
-    table = read_results(out)
-    return [] if table is None else table.column("run").to_pylist()
-
-
-def write_part(out, study, results):
-    """One batch's rows as one Parquet file, renamed into place whole: a file under runs/ is
-    always a complete batch, so an interrupted study loses at most the batches in flight."""
-    rows = sorted((row(study, r) for r in results), key=lambda r: r["run"])
-    table = pa.Table.from_pylist(rows, schema=schema(study.names))
-    runs = pathlib.Path(out) / "runs"
-    final = runs / f"runs-{rows[0]['run']:07d}-{rows[-1]['run']:07d}.parquet"
-    partial = final.with_suffix(".partial")
-    pq.write_table(table, partial)
-    os.replace(partial, final)
-
-
 def batch_size(pending, workers):
     """Runs per task: enough tasks to keep every worker busy and balance the tail (about
     eight per worker), few enough that Dask's per-task cost stays small beside 0.1-1 s runs."""
     return max(1, min(25, math.ceil(pending / (8 * max(1, workers)))))
-
-
-def prepare_out(out, study):
-    """The output folder, checked to hold this study (or nothing yet)."""
-    out = pathlib.Path(out)
-    (out / "runs").mkdir(parents=True, exist_ok=True)
-    for stale in (out / "runs").glob("*.partial"):
-        stale.unlink()
-    marker = out / "study.json"
-    fingerprint = study.fingerprint()
-    if marker.exists():
-        recorded = json.loads(marker.read_text())
-        if recorded["fingerprint"] != fingerprint:
-            raise SystemExit(f"{out} holds the results of another study ({recorded['study']}); "
-                             "choose another --out or remove it")
-    else:
-        marker.write_text(json.dumps({"study": str(study.path), "fingerprint": fingerprint,
-                                      "runs": study.runs}, indent=1))
-    return out
-
-
-def master_binary():
-    """Builds the Rust master (release) and returns its path."""
-    subprocess.run(["cargo", "build", "--quiet", "--release", "-p", "rov-experiment"], cwd=ROOT, check=True)
-    meta = json.loads(subprocess.run(["cargo", "metadata", "--format-version", "1", "--no-deps"], cwd=ROOT,
-                                     check=True, capture_output=True, text=True).stdout)
-    return pathlib.Path(meta["target_directory"]) / "release" / "rov-experiment"
-
-
-def default_fmus():
-    """The packaged FMUs: fmus/ (the main job's) or target/fmu/, built into fmus/ if neither."""
-    for candidate in (ROOT / "fmus", ROOT / "target" / "fmu"):
-        if (candidate / "RovPlant.fmu").exists():
-            return candidate
-    subprocess.run(["cargo", "run", "--quiet", "--release", "-p", "fmu-build", "--", "--out", str(ROOT / "fmus")],
-                   cwd=ROOT, check=True)
-    return ROOT / "fmus"
 
 
 def run_study(study, out, client, master, fmus, progress=True):
@@ -233,7 +117,7 @@ def run_study(study, out, client, master, fmus, progress=True):
     # cloudpickle does anyway when this file is the main script).
     if __name__ != "__main__":
         cloudpickle.register_pickle_by_value(sys.modules[__name__])
-    out = prepare_out(out, study)
+    out = sweep_results.prepare_out(out, study)
     done = set(done_runs(out))
     pending = [r for r in range(study.runs) if r not in done]
     if not pending:
@@ -255,7 +139,7 @@ def run_study(study, out, client, master, fmus, progress=True):
     with tqdm(total=study.runs, initial=len(done), unit="run", disable=not progress, dynamic_ncols=True) as bar:
         for future in as_completed(futures):
             results = future.result()
-            write_part(out, study, results)
+            sweep_results.write_part(out, study, results)
             diverged += sum(1 for r in results if r.get("diverged"))
             errors += sum(1 for r in results if r.get("error"))
             bar.update(len(results))
@@ -294,7 +178,7 @@ def main(argv=None):
         study = study_file.load(args.study, fmus)
     except study_file.StudyError as e:
         raise SystemExit(f"sweep: {e}") from None
-    out = args.out or ROOT / "results" / "studies" / args.study.stem
+    out = args.out or sweep_results.default_out(args.study)
     master = args.master or master_binary()
     client, cluster = connect(args.scheduler, args.workers)
     try:
@@ -307,7 +191,6 @@ def main(argv=None):
         print(f"{count} runs in {seconds:.1f} s ({count / seconds:.1f} runs/s); results in {out}/runs",
               file=sys.stderr)
     if not args.no_report:
-        import sweep_report
         sweep_report.write(study, out, master=master, fmus=fmus)
 
 

@@ -19,10 +19,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+import pyarrow as pa  # noqa: E402
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import study as study_file  # noqa: E402
-import sweep  # noqa: E402
+import sweep_results  # noqa: E402
 
 WORST = 5
 MISMATCH_BINS = 5
@@ -33,7 +34,7 @@ def columns(table):
     out = {}
     for name in table.column_names:
         values = table.column(name).to_pylist()
-        if table.schema.field(name).type in (sweep.pa.float64(), sweep.pa.int64()):
+        if table.schema.field(name).type in (pa.float64(), pa.int64()):
             out[name] = np.array([np.nan if v is None else v for v in values], dtype=float)
         else:
             out[name] = np.array(values, dtype=object)
@@ -66,7 +67,7 @@ def summary_stats(values):
 
 def write(study, out, master="rov-experiment", fmus="fmus"):
     out = pathlib.Path(out)
-    table = sweep.read_results(out)
+    table = sweep_results.read_results(out)
     if table is None:
         raise SystemExit(f"no results in {out}/runs")
     d = columns(table)
@@ -266,10 +267,9 @@ def main():
     parser.add_argument("--out", type=pathlib.Path)
     parser.add_argument("--fmus", type=pathlib.Path)
     args = parser.parse_args()
-    fmus = args.fmus or sweep.default_fmus()
+    fmus = args.fmus or study_file.default_fmus()
     study = study_file.load(args.study, fmus)
-    write(study, args.out or sweep.ROOT / "results" / "studies" / args.study.stem, master=sweep.master_binary(),
-          fmus=fmus)
+    write(study, args.out or sweep_results.default_out(args.study), master=study_file.master_binary(), fmus=fmus)
 
 
 if __name__ == "__main__":

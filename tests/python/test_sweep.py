@@ -11,15 +11,17 @@ import sys
 import threading
 import time
 
+import pyarrow.parquet as pq
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "python"))
 import study as study_file  # noqa: E402
 import sweep  # noqa: E402
+import sweep_results  # noqa: E402
 
 SMOKE = ROOT / "studies" / "smoke.toml"
-COMPARED = [c for c in sweep.schema([]).names if c not in ("worker", "wall_seconds")]
+COMPARED = [c for c in sweep_results.schema([]).names if c not in ("worker", "wall_seconds")]
 
 
 @pytest.fixture(scope="module")
@@ -46,12 +48,12 @@ def longer_smoke(tmp_path, samples, stop):
 
 
 def runs_by_part(out):
-    return {p.name: sorted(sweep.pq.read_table(p).column("run").to_pylist())
+    return {p.name: sorted(pq.read_table(p).column("run").to_pylist())
             for p in sorted((out / "runs").glob("*.parquet"))}
 
 
 def assert_every_run_once(study, out):
-    runs = sorted(sweep.done_runs(out))
+    runs = sorted(sweep_results.done_runs(out))
     assert runs == list(range(study.runs)), "every run is there, and none twice"
 
 
@@ -110,11 +112,11 @@ def test_smoke_study_gives_each_run_once_and_equals_the_runs_one_by_one(tmp_path
     count, _ = sweep.run_study(study, out, client, master, fmu_dir, progress=False)
     assert count == study.runs
     assert_every_run_once(study, out)
-    swept = {r["run"]: r for r in sweep.read_results(out).to_pylist()}
+    swept = {r["run"]: r for r in sweep_results.read_results(out).to_pylist()}
     for run in range(study.runs):
         done = subprocess.run(study.command(run, master=master, fmus=fmu_dir), capture_output=True, text=True,
                               check=True)
-        alone = sweep.row(study, {"run": run, **json.loads(done.stdout)})
+        alone = sweep_results.row(study, {"run": run, **json.loads(done.stdout)})
         assert {c: alone[c] for c in COMPARED} == {c: swept[run][c] for c in COMPARED}, f"run {run}"
     assert sum(r["diverged"] for r in swept.values()) > 0, "the smoke study has divergent runs: results, not failures"
     # Nothing left to do: the same study again runs nothing.
@@ -163,3 +165,25 @@ def test_an_interrupted_command_resumes_without_rerunning_what_finished(tmp_path
     later = {r for name, runs in after.items() if name not in before for r in runs}
     assert not earlier & later, "nothing that finished ran again"
     assert_every_run_once(study, out)
+
+
+def test_the_report_reads_the_results_without_the_sweep():
+    """The report depends on the results folder's module, not on the sweep: the sweep imports
+    the report to write it at the end, never the other way round."""
+    code = ("import sys; sys.path.insert(0, sys.argv[1]); import sweep_report; "
+            "assert 'sweep' not in sys.modules, 'sweep_report imports sweep'")
+    subprocess.run([sys.executable, "-c", code, str(ROOT / "python")], check=True)
+
+
+def test_the_sweep_command_writes_the_report_and_the_report_command_writes_it_again(tmp_path, fmu_dir, master,
+                                                                                    client):
+    out = tmp_path / "commands"
+    subprocess.run([sys.executable, str(ROOT / "python" / "sweep.py"), str(SMOKE), "--scheduler",
+                    client.scheduler.address, "--out", str(out), "--fmus", str(fmu_dir), "--master", str(master),
+                    "--quiet"], check=True, capture_output=True, text=True)
+    written = (out / "report.md").read_text()
+    assert written.startswith(f"# Study {SMOKE.name}") and (out / "distributions.png").exists()
+    (out / "report.md").unlink()
+    subprocess.run([sys.executable, str(ROOT / "python" / "sweep_report.py"), str(SMOKE), "--out", str(out),
+                    "--fmus", str(fmu_dir)], check=True, capture_output=True, text=True)
+    assert (out / "report.md").read_text() == written
