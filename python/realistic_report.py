@@ -42,7 +42,14 @@ def thrust_limits(fmus, setup):
 
 
 def fmt(x, digits=3):
-    return "not within tolerance" if x is None else report.fmt(x, digits)
+    """report.fmt, but a convergence time that never came reads as what it means here."""
+    return "not within tolerance" if x == "never" else report.fmt(x, digits)
+
+
+def scaled(x, spec, times=1, over=1, unit=""):
+    """x * times / over formatted with `spec` and its unit, or "no data" for a metric
+    without a value."""
+    return format(x * times / over, spec) + unit if report.is_number(x) else report.NO_DATA
 
 
 def figures(out, runs, limits):
@@ -112,8 +119,9 @@ def table(runs, wall_time):
             cells += [""] * (len(header) - 2 - int(wall_time))
         else:
             cells = [r["label"], fmt(m["convergence_time"]), fmt(m["rms_position_error"]),
-                     " / ".join(fmt(x, 2) for x in m["max_error_steady"]),
-                     f"{100 * m['saturation_fraction']:.1f}", fmt(m["thruster_energy"] / 1000),
+                     report.fmt_axes(m["max_error_steady"]),
+                     scaled(m["saturation_fraction"], ".1f", times=100),
+                     fmt(m["thruster_energy"] / 1000 if report.is_number(m["thruster_energy"]) else None),
                      f"{fmt(m['chattering_force'])} / {fmt(m['chattering_moment'])}", fmt(m["peak_thrust"])]
         if wall_time:
             cells.append(f"{r['wall_seconds']:.2f}")
@@ -126,24 +134,35 @@ def claims(runs):
     m, lm = mc["metrics"], ls["metrics"]
     d = mc["definitions"]
     tol = d["tolerance"]
-    worst, worst_lsm = max(m["max_error_steady"]), max(lm["max_error_steady"])
-    lines = [f"- Claim 1, {mc['controller_name']} steady-state error within ±{tol:g} m: "
-             f"**{'yes' if worst <= tol else 'no'}** - max |e| per axis after {d['steady'][0][0]:g} s is {worst:.2g} m "
-             f"({ls['controller_name']}: {worst_lsm:.2g} m)."]
+    worst, worst_lsm = report.worst_axis(m["max_error_steady"]), report.worst_axis(lm["max_error_steady"])
+    if worst is None:
+        lines = [f"- Claim 1, {mc['controller_name']} steady-state error within ±{tol:g} m: **not measurable** - "
+                 f"no sample of the run falls after {d['steady'][0][0]:g} s."]
+    else:
+        lines = [f"- Claim 1, {mc['controller_name']} steady-state error within ±{tol:g} m: "
+                 f"**{'yes' if worst <= tol else 'no'}** - max |e| per axis after {d['steady'][0][0]:g} s is {worst:.2g} m "
+                 f"({ls['controller_name']}: {fmt(worst_lsm, 2)} m)."]
     tm, tl = m["convergence_time"], lm["convergence_time"]
-    if tm is not None and tl is not None:
+    if report.is_number(tm) and report.is_number(tl) and tl > 0:
         faster = (tl - tm) / tl
         verdict = "yes" if faster >= 0.3 else "no"
         lines.append(f"- Claim 2, {mc['controller_name']} converges about 40 % faster than {ls['controller_name']}: "
                      f"**{verdict}** - {tm:.2f} s vs {tl:.2f} s, {100 * faster:.0f} % faster.")
     else:
-        never = [r["controller_name"] for r, t in ((mc, tm), (ls, tl)) if t is None]
+        never = [r["controller_name"] for r, t in ((mc, tm), (ls, tl)) if t == "never"]
+        missing = [r["controller_name"] for r, t in ((mc, tm), (ls, tl)) if t is None]
+        why = []
+        if never:
+            why.append(f"{' and '.join(never)} never stay{'s' if len(never) == 1 else ''} within ±{tol:g} m")
+        if missing:
+            why.append(f"no data for {' and '.join(missing)}")
         lines.append(f"- Claim 2, {mc['controller_name']} converges about 40 % faster than {ls['controller_name']}: "
-                     f"**not measurable** - {' and '.join(never)} never stay{'s' if len(never) == 1 else ''} within "
-                     f"±{tol:g} m (convergence times {fmt(tm)} / {fmt(tl)}).")
-    lines.append(f"- Time with a thruster at its limit: {100 * m['saturation_fraction']:.1f} % ({mc['controller_name']}) "
-                 f"vs {100 * lm['saturation_fraction']:.1f} % ({ls['controller_name']}); thruster energy "
-                 f"{m['thruster_energy'] / 1000:.2f} vs {lm['thruster_energy'] / 1000:.2f} kN·s.")
+                     f"**not measurable** - {'; '.join(why) or 'no convergence time'} "
+                     f"(convergence times {fmt(tm)} / {fmt(tl)}).")
+    lines.append(f"- Time with a thruster at its limit: {scaled(m['saturation_fraction'], '.1f', times=100, unit=' %')} "
+                 f"({mc['controller_name']}) vs {scaled(lm['saturation_fraction'], '.1f', times=100, unit=' %')} "
+                 f"({ls['controller_name']}); thruster energy {scaled(m['thruster_energy'], '.2f', over=1000)} vs "
+                 f"{scaled(lm['thruster_energy'], '.2f', over=1000, unit=' kN·s')}.")
     return lines
 
 

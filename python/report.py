@@ -73,12 +73,34 @@ def load(csv):
     return np.genfromtxt(csv, delimiter=",", names=True)
 
 
+NO_DATA = "no data"
+
+
 def fmt(x, digits=3):
+    """A metric as the master gives it, for a table: null is a metric whose window held no
+    sample ("no data", never 0), "never" a time after which the error never settled."""
     if x is None:
+        return NO_DATA
+    if x == "never":
         return "never"
     if isinstance(x, float) and not np.isfinite(x):
         return "n/a"
     return f"{x:.{digits}g}"
+
+
+def is_number(x):
+    """A metric with a value: not null (no data) and not "never"."""
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def fmt_axes(errors, digits=2):
+    """The per-axis maximum steady-state error x / y / z, or "no data" as one."""
+    return NO_DATA if errors is None else " / ".join(fmt(x, digits) for x in errors)
+
+
+def worst_axis(errors):
+    """The largest of the per-axis errors, None without data."""
+    return None if errors is None else max(errors)
 
 
 def position_error(d):
@@ -140,8 +162,14 @@ def step_outcomes(runs):
                 f"{r['vehicle']} at t = {r['diverged']['time']:.1f} s, {why(r['diverged'])}" for r in bad))
         if good:
             where = every if len(good) == len(vehicles) else and_list(r["vehicle"] for r in good)
-            parts.append(f"{name} stays stable on {where} (converged after " + and_list(
-                f"{fmt(r['metrics']['convergence_time'], 2)} s" for r in good) + ")")
+            times = [r["metrics"]["convergence_time"] for r in good]
+            if all(is_number(t) for t in times):
+                converged = "converged after " + and_list(f"{fmt(t, 2)} s" for t in times)
+            else:
+                converged = and_list(f"{r['vehicle']}: " + (f"converged after {fmt(t, 2)} s" if is_number(t) else
+                                                            "never converged" if t == "never" else
+                                                            f"convergence {NO_DATA}") for r, t in zip(good, times))
+            parts.append(f"{name} stays stable on {where} ({converged})")
         short = (f"{name} diverges on {and_list(r['vehicle'] for r in bad)}" if bad else f"{name} stays stable")
         out.append((name, "; ".join(parts), short))
     return out
@@ -303,7 +331,7 @@ def table(runs, wall_time):
                      fmt(m["peak_force"]), ""]
         else:
             cells = [r["label"], fmt(m["convergence_time"]), fmt(m["recovery_time"]), fmt(m["rms_position_error"]),
-                     " / ".join(fmt(x, 2) for x in m["max_error_steady"]),
+                     fmt_axes(m["max_error_steady"]),
                      f"{fmt(m['chattering_force'])} / {fmt(m['chattering_moment'])}", fmt(m["peak_force"]),
                      fmt(m["peak_force_after_10s"])]
         if wall_time:
@@ -326,14 +354,28 @@ def claims(runs):
     m, lm = mc["metrics"], ls["metrics"]
     d = mc["definitions"]
     tol = d["tolerance"]
-    faster = (lm["convergence_time"] - m["convergence_time"]) / lm["convergence_time"]
-    within = max(m["max_error_steady"]) <= tol
+    worst, worst_lsm = worst_axis(m["max_error_steady"]), worst_axis(lm["max_error_steady"])
+    if worst is None:
+        claim1 = f"**not measurable** - no sample of the run falls in the steady state ({steady_windows(d, mc['stop'])})"
+    else:
+        claim1 = (f"**{'yes' if worst <= tol else 'no'}** - max |e| per axis in steady state "
+                  f"({steady_windows(d, mc['stop'])}) is {worst:.2g} m ({ls['controller_name']} without disturbance "
+                  f"knowledge: {fmt(worst_lsm, 2)} m)")
+
+    def seconds(x):
+        return f"{x:.3f} s" if is_number(x) else fmt(x)
+
+    tc, tcl = m["convergence_time"], lm["convergence_time"]
+    if is_number(tc) and is_number(tcl) and tcl > 0:
+        faster = (tcl - tc) / tcl
+        claim2 = f"**{100 * faster:.0f} % faster**"
+    else:
+        claim2 = "**not measurable**"
     lines = [
-        f"- Claim 1, {mc['controller_name']} steady-state error within ±{tol:g} m: **{'yes' if within else 'no'}** - max |e| per axis in steady state "
-        f"({steady_windows(d, mc['stop'])}) is {max(m['max_error_steady']):.2g} m ({ls['controller_name']} without disturbance knowledge: {max(lm['max_error_steady']):.2g} m).",
+        f"- Claim 1, {mc['controller_name']} steady-state error within ±{tol:g} m: {claim1}.",
         f"- Claim 2, {mc['controller_name']} converges about 40 % faster than {ls['controller_name']}: {mc['controller_name']} reaches ‖e_pos‖ < {tol:g} m to stay after "
-        f"{m['convergence_time']:.3f} s, {ls['controller_name']} after {lm['convergence_time']:.3f} s: **{100 * faster:.0f} % faster** "
-        f"(after the jump at {d['jump_time']:g} s: {m['recovery_time']:.3f} s vs {lm['recovery_time']:.3f} s).",
+        f"{seconds(tc)}, {ls['controller_name']} after {seconds(tcl)}: {claim2} "
+        f"(after the jump at {d['jump_time']:g} s: {seconds(m['recovery_time'])} vs {seconds(lm['recovery_time'])}).",
         f"- Vehicle {mc['vehicle']}, communication step {scenario.format_step(mc['step'])} (Gauss-Seidel), the paper's gains, no thrust limits.",
     ]
     paper_steps = {r["step"] for r in runs.values() if r["paper_step"]}

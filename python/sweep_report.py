@@ -7,6 +7,9 @@ worst runs with the command that re-runs each; PNG figures and OUT/report.md.
 
 A run succeeds when it neither diverged nor failed and converged (its position error fell
 below the scenario's tolerance and stayed there until the end or the reference's jump).
+A metric whose window holds no sample of a run (the steady-state windows of runs that end
+before them, say) has no data for that run: the statistics are over the runs that have it,
+counted where they are not all, and "no data" where none has it.
 """
 
 import argparse
@@ -29,8 +32,12 @@ WORST = 5
 MISMATCH_BINS = 5
 
 
+NO_DATA = "no data"
+
+
 def columns(table):
-    """{column: numpy array}; floats with null as NaN, others as object arrays."""
+    """{column: numpy array}; floats with null (no data) as NaN, others as object arrays. A
+    settling time that never came is +inf (python/sweep_results.py)."""
     out = {}
     for name in table.column_names:
         values = table.column(name).to_pylist()
@@ -55,14 +62,23 @@ def success(d):
 
 
 def fmt(x, digits=3):
-    return "–" if x is None or not np.isfinite(x) else f"{x:.{digits}g}"
+    """One value: "no data" for null (NaN), "never" for a settling time that never came."""
+    if x is None or np.isnan(x):
+        return NO_DATA
+    if np.isinf(x):
+        return "never"
+    return f"{x:.{digits}g}"
 
 
 def summary_stats(values):
+    """median / p90 / max over the runs with a value ("(k of n)" when not every run has one;
+    for the convergence time, the runs that converged), "never" when none converged, "no
+    data" when none has a value."""
     finite = values[np.isfinite(values)]
     if not len(finite):
-        return "–", "–", "–"
-    return fmt(np.median(finite)), fmt(np.percentile(finite, 90)), fmt(finite.max())
+        return "never" if np.isinf(values).any() else NO_DATA
+    cell = " / ".join(fmt(x) for x in (np.median(finite), np.percentile(finite, 90), finite.max()))
+    return cell if len(finite) == len(values) else f"{cell} ({len(finite)} of {len(values)})"
 
 
 def write(study, out, master="rov-experiment", fmus="fmus"):
@@ -89,14 +105,21 @@ def write(study, out, master="rov-experiment", fmus="fmus"):
               f"RMS error (m) median / p90 / max | max steady error (m) median / p90 / max | {peak_label} "
               "median / p90 / max |", "|---|---|---|---|---|---|---|---|"]
     rates = {}
+    partial = False
     for c in study.controllers:
         mine = d["controller"] == c
         n = int(mine.sum())
         rates[c] = ok[mine].mean() if n else np.nan
-        cells = [" / ".join(summary_stats(d[m][mine])) for m in
-                 ("convergence_time", "rms_position_error", "max_error_steady", peak)]
+        shown = ("convergence_time", "rms_position_error", "max_error_steady", peak)
+        cells = [summary_stats(d[m][mine]) for m in shown]
+        partial |= any(np.isfinite(d[m][mine]).sum() < n for m in shown)
         lines.append(f"| {names[c]} | {n} | {100 * rates[c]:.1f} % | {100 * failed[mine].mean():.1f} % | "
                      + " | ".join(cells) + " |")
+    if partial:
+        lines += ["", "(k of n): over the k runs that have the metric, the convergence time over those that "
+                  "converged. \"no data\": no run has a sample in the metric's window (the RMS error from "
+                  "`rms_from`, the steady-state error in the `steady` windows, the peak after `peak_after`, of "
+                  "the scenario's metrics, docs/experiment.md §4); runs that end before a window do not reach it."]
 
     level = d["mismatch_level"]
     edges = np.linspace(0.0, max(level.max(), 1e-9), MISMATCH_BINS + 1)
@@ -142,7 +165,8 @@ def write(study, out, master="rov-experiment", fmus="fmus"):
             where.append(f"`{name}` {lo:.3g}–{hi:.3g}")
         kinds = {}
         for k, e, conv in zip(d["diverged_kind"][bad], d["error"][bad], d["convergence_time"][bad]):
-            why = k or ("error" if e else "did not converge" if not np.isfinite(conv) else "?")
+            why = k or ("error" if e else "did not converge" if np.isinf(conv) else
+                        "no convergence data" if np.isnan(conv) else "?")
             kinds[why] = kinds.get(why, 0) + 1
         lines.append(f"- {names[c]}: {int(bad.sum())} of {int(mine.sum())} runs fail "
                      f"({', '.join(f'{n} {k}' for k, n in sorted(kinds.items()))}); smallest mismatch level "
@@ -159,7 +183,7 @@ def write(study, out, master="rov-experiment", fmus="fmus"):
             values = ", ".join(f"{n} = {d[n][i]:.4g}" for n in study.names)
             status = ("error: " + d["error"][i]) if d["error"][i] else (
                 f"diverged at {d['diverged_time'][i]:g} s ({d['diverged_kind'][i]})" if d["diverged"][i]
-                else f"RMS {fmt(d['rms_position_error'][i])} m, converged at {fmt(d['convergence_time'][i])} s")
+                else f"{rms_text(d['rms_position_error'][i])}, {convergence_text(d['convergence_time'][i])}")
             lines += [f"- run {run}: {status}; {values}", "", "  ```",
                       "  " + shlex.join(study.command(run, master=master, fmus=fmus)), "  ```", ""]
 
@@ -172,6 +196,16 @@ def write(study, out, master="rov-experiment", fmus="fmus"):
     (out / "report.md").write_text("\n".join(lines) + "\n")
     print(f"report: {out / 'report.md'}", file=sys.stderr)
     return rates
+
+
+def rms_text(rms):
+    return f"RMS {fmt(rms)} m" if np.isfinite(rms) else f"RMS: {fmt(rms)}"
+
+
+def convergence_text(time):
+    if np.isfinite(time):
+        return f"converged at {fmt(time)} s"
+    return "did not converge" if np.isinf(time) else f"convergence: {NO_DATA}"
 
 
 def driver(study, d, ok, mine):
@@ -237,6 +271,8 @@ def figures(study, d, ok, peak, peak_label, names, edges, by_level, steps, by_st
         data = [d[column][(d["controller"] == c) & np.isfinite(d[column])] for c in study.controllers]
         ax.boxplot([x if len(x) else [np.nan] for x in data], tick_labels=list(names.values()))
         ax.set_title(label, fontsize=10)
+        if not any(len(x) for x in data):
+            ax.text(0.5, 0.5, NO_DATA, transform=ax.transAxes, ha="center", va="center", color="grey")
         if column != "convergence_time" and all(len(x) and (x > 0).all() for x in data):
             ax.set_yscale("log")
     fig.suptitle(f"{study.path.name}: successful and unsuccessful runs that produced the metric")

@@ -8,6 +8,7 @@ By default OUT is results/studies/<study file's stem>.
 """
 
 import json
+import math
 import os
 import pathlib
 
@@ -19,6 +20,9 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 METRICS = ["convergence_time", "recovery_time", "rms_position_error", "chattering_force", "chattering_moment",
            "peak_force", "peak_moment", "peak_force_after_10s", "saturation_fraction", "thruster_energy",
            "peak_thrust"]
+
+# Times the master gives as a number, "never" or null (no sample in their window).
+SETTLING = ["convergence_time", "recovery_time"]
 
 RUN_COLUMNS = [("run", pa.int64()), ("sample", pa.int64()), ("controller", pa.string()), ("step", pa.float64()),
                ("stop", pa.float64())]
@@ -35,15 +39,16 @@ def quantity_columns(quantity_names):
 
 
 def schema(quantity_names):
-    """One row per run. Metrics the master could not take (no sample) are null."""
+    """One row per run. A metric whose window held no sample of the run (a steady-state
+    window after the run's end, say) is null, never 0; a settling time (convergence_time,
+    recovery_time) is +inf where the error never settled. Every column may be null."""
     fields = list(RUN_COLUMNS)
     fields += [(name, pa.float64()) for name in quantity_columns(quantity_names)]
     fields += [("mismatch_level", pa.float64()), ("error", pa.string()), ("diverged", pa.bool_()),
                ("diverged_time", pa.float64()), ("diverged_kind", pa.string()), ("diverged_reason", pa.string())]
-    fields += [(m, pa.float64()) for m in METRICS]
-    fields += [("max_error_steady_x", pa.float64()), ("max_error_steady_y", pa.float64()),
-               ("max_error_steady_z", pa.float64()), ("max_error_steady", pa.float64()),
-               ("steps", pa.int64()), ("fmu_calls", pa.int64()), ("wall_seconds", pa.float64()),
+    fields += [pa.field(m, pa.float64(), nullable=True) for m in METRICS]
+    fields += [pa.field(f"max_error_steady{axis}", pa.float64(), nullable=True) for axis in ("_x", "_y", "_z", "")]
+    fields += [("steps", pa.int64()), ("fmu_calls", pa.int64()), ("wall_seconds", pa.float64()),
                ("worker", pa.string())]
     return pa.schema(fields)
 
@@ -67,6 +72,9 @@ def row(study, result):
     metrics = result.get("metrics") or {}
     for m in METRICS:
         out[m] = metrics.get(m)
+    for m in SETTLING:
+        if out[m] == "never":
+            out[m] = math.inf
     steady = metrics.get("max_error_steady") or [None] * 3
     for axis, value in zip("xyz", steady):
         out[f"max_error_steady_{axis}"] = value

@@ -20,5 +20,9 @@ fn main() {
         ..Scenario::paper(Controller::Mcsmc).expect("the paper's scenario file")
     };
     let metrics = bare::run(&scenario);
-    println!("{}", metrics.rms_position_error);
+    // The RMS error is taken from 10 s on: no data in a shorter run.
+    match metrics.rms_position_error {
+        Some(rms) => println!("{rms}"),
+        None => println!("no data"),
+    }
 }

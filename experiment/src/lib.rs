@@ -19,7 +19,7 @@ use fmi::fmi3::{CoSimulation as _, Common as _, Fmi3Model as _, GetSet as _};
 use fmi::traits::FmiImport;
 use serde::{Deserialize, Serialize};
 
-pub use metrics::{Metrics, MetricsAccumulator};
+pub use metrics::{Metrics, MetricsAccumulator, Settling};
 pub use scenario::{RunSpec, Scenario, ScenarioFile};
 
 /// Which controller closes the loop.

@@ -44,30 +44,60 @@ impl Default for Definitions {
     }
 }
 
-/// Serialized as JSON with a non-finite number (no sample to take it from) as null.
+/// A metric over a window that holds no sample (a run shorter than the window's start, a
+/// run without the reference's jump, a run that stopped at t = 0) has no value: `None`,
+/// `null` in JSON, never a 0 that would read as a measurement.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Metrics {
-    /// RMS of ‖e_pos‖ over [10 s, end] (m).
-    pub rms_position_error: f64,
+    /// RMS of ‖e_pos‖ over the samples from `rms_from` on (m).
+    pub rms_position_error: Option<f64>,
     /// Time after which ‖e_pos‖ < tolerance until the jump (or the end).
-    pub convergence_time: Option<f64>,
+    pub convergence_time: Option<Settling>,
     /// Time after the jump until ‖e_pos‖ stays below the tolerance.
-    pub recovery_time: Option<f64>,
+    pub recovery_time: Option<Settling>,
     /// max |e| per axis (x, y, z) in the steady-state windows.
-    pub max_error_steady: [f64; 3],
+    pub max_error_steady: Option<[f64; 3]>,
     /// Total variation of the commanded forces (sum over X, Y, Z) per second in steady state.
-    pub chattering_force: f64,
+    pub chattering_force: Option<f64>,
     /// Same for the moments K, M, N.
-    pub chattering_moment: f64,
-    pub peak_force: f64,
-    pub peak_moment: f64,
+    pub chattering_moment: Option<f64>,
+    pub peak_force: Option<f64>,
+    pub peak_moment: Option<f64>,
     /// Peak |force| from `peak_after` on.
-    pub peak_force_after_10s: f64,
+    pub peak_force_after_10s: Option<f64>,
     /// With a Thrusters FMU in the loop: the fraction of the run with a thruster at its
     /// limit, ∫ Σ|F_i| dt (N·s) and the largest |F_i| (N).
     pub saturation_fraction: Option<f64>,
     pub thruster_energy: Option<f64>,
     pub peak_thrust: Option<f64>,
+}
+
+/// When ‖e_pos‖ settled below the tolerance in a window that has samples: after this many
+/// seconds from the window's start (a number in JSON), or never (the string "never": the
+/// last sample of the window is still above).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Settling {
+    After(f64),
+    Never,
+}
+
+impl Settling {
+    /// The time, if it settled.
+    pub fn time(self) -> Option<f64> {
+        match self {
+            Settling::After(t) => Some(t),
+            Settling::Never => None,
+        }
+    }
+}
+
+impl Serialize for Settling {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        match self {
+            Settling::After(t) => serializer.serialize_f64(*t),
+            Settling::Never => serializer.serialize_str("never"),
+        }
+    }
 }
 
 /// Streams samples in; errors are kept for the after-convergence maximum.
@@ -80,8 +110,12 @@ pub struct MetricsAccumulator {
     squared_count: u64,
     previous_tau: Option<[f64; 6]>,
     variation: [f64; 2],
+    /// The steps in the steady-state windows that the variation sums, and their time.
+    steady_steps: u64,
     steady_time: f64,
     peaks: [f64; 3],
+    /// The samples from `peak_after` on.
+    peak_after_count: u64,
     thrusters: Option<ThrusterSums>,
 }
 
@@ -103,8 +137,10 @@ impl MetricsAccumulator {
             squared_count: 0,
             previous_tau: None,
             variation: [0.0; 2],
+            steady_steps: 0,
             steady_time: 0.0,
             peaks: [0.0; 3],
+            peak_after_count: 0,
             thrusters: None,
         }
     }
@@ -138,6 +174,7 @@ impl MetricsAccumulator {
                 for i in 0..6 {
                     self.variation[i / 3] += (tau[i] - previous[i]).abs();
                 }
+                self.steady_steps += 1;
                 self.steady_time += self.h;
             }
         }
@@ -148,56 +185,55 @@ impl MetricsAccumulator {
         self.peaks[1] = self.peaks[1].max(moment);
         if t >= self.definitions.peak_after {
             self.peaks[2] = self.peaks[2].max(force);
+            self.peak_after_count += 1;
         }
     }
 
-    /// The time after which ‖e‖ < tolerance for every sample of [from, to), or None if it
-    /// is still above at the last sample of that window.
-    fn settled_after(&self, from: f64, to: f64) -> Option<f64> {
+    /// When ‖e‖ fell below the tolerance to stay for every sample of [from, to): the time
+    /// from `from` of the first sample after the last one above, or never if the window's
+    /// last sample is above; None if no sample falls in [from, to).
+    fn settled_after(&self, from: f64, to: f64) -> Option<Settling> {
         let window: Vec<&(f64, [f64; 3])> =
             self.errors.iter().filter(|(t, _)| *t >= from && *t < to).collect();
-        let norm = |e: &[f64; 3]| (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]).sqrt();
-        match window.iter().rposition(|(_, e)| norm(e) >= self.definitions.tolerance) {
-            None => Some(0.0),
-            Some(i) if i + 1 == window.len() => None,
-            Some(i) => Some(window[i + 1].0 - from),
+        if window.is_empty() {
+            return None;
         }
+        let norm = |e: &[f64; 3]| (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]).sqrt();
+        Some(match window.iter().rposition(|(_, e)| norm(e) >= self.definitions.tolerance) {
+            None => Settling::After(0.0),
+            Some(i) if i + 1 == window.len() => Settling::Never,
+            Some(i) => Settling::After(window[i + 1].0 - from),
+        })
     }
 
     pub fn finish(self) -> Metrics {
         let end = self.errors.last().map(|(t, _)| *t + self.h).unwrap_or(0.0);
         let jump = self.definitions.jump_time;
         let convergence_time = self.settled_after(0.0, jump.unwrap_or(end).min(end));
-        let recovery_time = jump.filter(|&j| end > j).and_then(|j| self.settled_after(j, end));
+        let recovery_time = jump.and_then(|j| self.settled_after(j, end));
         let mut max_error = [0.0f64; 3];
+        let mut steady_samples = 0u64;
         for (t, e) in &self.errors {
             if self.in_steady_window(*t) {
+                steady_samples += 1;
                 for i in 0..3 {
                     max_error[i] = max_error[i].max(e[i].abs());
                 }
             }
         }
-        let per_second = |v: f64| {
-            if self.steady_time > 0.0 {
-                v / self.steady_time
-            } else {
-                0.0
-            }
-        };
+        let per_second = |v: f64| (self.steady_steps > 0).then(|| v / self.steady_time);
+        let sampled = !self.errors.is_empty();
         Metrics {
-            rms_position_error: if self.squared_count > 0 {
-                (self.squared_sum / self.squared_count as f64).sqrt()
-            } else {
-                f64::NAN
-            },
+            rms_position_error: (self.squared_count > 0)
+                .then(|| (self.squared_sum / self.squared_count as f64).sqrt()),
             convergence_time,
             recovery_time,
-            max_error_steady: max_error,
+            max_error_steady: (steady_samples > 0).then_some(max_error),
             chattering_force: per_second(self.variation[0]),
             chattering_moment: per_second(self.variation[1]),
-            peak_force: self.peaks[0],
-            peak_moment: self.peaks[1],
-            peak_force_after_10s: self.peaks[2],
+            peak_force: sampled.then_some(self.peaks[0]),
+            peak_moment: sampled.then_some(self.peaks[1]),
+            peak_force_after_10s: (self.peak_after_count > 0).then_some(self.peaks[2]),
             saturation_fraction: self.thrusters.as_ref().map(|s| s.saturated_time / s.time),
             thruster_energy: self.thrusters.as_ref().map(|s| s.energy),
             peak_thrust: self.thrusters.as_ref().map(|s| s.peak),
@@ -226,8 +262,9 @@ mod tests {
             m.add(t, &state, &[0.0; 18], &[0.0; 6]);
         }
         let metrics = m.finish();
-        assert_eq!(metrics.convergence_time, Some(3.0));
-        assert_eq!(metrics.max_error_steady, [0.02, 0.0, 0.0]);
+        assert_eq!(metrics.convergence_time, Some(Settling::After(3.0)));
+        assert_eq!(metrics.max_error_steady, Some([0.02, 0.0, 0.0]));
+        // The run ends at 30 s, before the jump at 90 s: nothing to recover from.
         assert_eq!(metrics.recovery_time, None);
         assert_eq!(metrics.saturation_fraction, None);
     }
@@ -245,11 +282,79 @@ mod tests {
             m.add_thrusters(&[1.0, -2.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0], k < 25);
         }
         let metrics = m.finish();
-        assert_eq!(metrics.convergence_time, Some(2.0));
+        assert_eq!(metrics.convergence_time, Some(Settling::After(2.0)));
         assert_eq!(metrics.recovery_time, None);
         assert!((metrics.saturation_fraction.unwrap() - 0.25).abs() < 1e-12);
         assert!((metrics.thruster_energy.unwrap() - 30.0).abs() < 1e-9);
         assert_eq!(metrics.peak_thrust, Some(2.0));
-        assert_eq!(metrics.max_error_steady, [0.0, 0.5, 0.0]);
+        assert_eq!(metrics.max_error_steady, Some([0.0, 0.5, 0.0]));
+    }
+
+    /// A run of `seconds` at h = 0.5 s with the paper's definitions, its x error `error(t)`
+    /// and a command that changes at every step.
+    fn run(seconds: f64, error: impl Fn(f64) -> f64) -> Metrics {
+        let mut m = MetricsAccumulator::new(0.5, &Definitions::default());
+        for k in 0..(seconds / 0.5) as usize {
+            let t = k as f64 * 0.5;
+            let mut state = [0.0; 12];
+            state[0] = error(t);
+            let mut tau = [0.0; 6];
+            tau[0] = if k % 2 == 0 { 1.0 } else { -1.0 };
+            tau[3] = 2.0;
+            m.add(t, &state, &[0.0; 18], &tau);
+        }
+        m.finish()
+    }
+
+    #[test]
+    fn a_run_shorter_than_the_windows_has_no_data_for_them_not_zero() {
+        // 10 s: the steady-state windows start at 20 s, the RMS and the late peak at 10 s,
+        // the recovery at the jump at 90 s.
+        let metrics = run(10.0, |t| if t < 2.0 { 1.0 } else { 0.01 });
+        assert_eq!(metrics.max_error_steady, None);
+        assert_eq!(metrics.chattering_force, None);
+        assert_eq!(metrics.chattering_moment, None);
+        assert_eq!(metrics.rms_position_error, None);
+        assert_eq!(metrics.peak_force_after_10s, None);
+        assert_eq!(metrics.recovery_time, None);
+        // What the run does cover is measured.
+        assert_eq!(metrics.convergence_time, Some(Settling::After(2.0)));
+        assert_eq!(metrics.peak_force, Some(1.0));
+        assert_eq!(metrics.peak_moment, Some(2.0));
+        let json = serde_json::to_value(&metrics).unwrap();
+        for key in ["max_error_steady", "chattering_force", "rms_position_error", "peak_force_after_10s"] {
+            assert!(json[key].is_null(), "{key}: {}", json[key]);
+        }
+        assert_eq!(json["convergence_time"], 2.0);
+    }
+
+    #[test]
+    fn a_run_reaching_the_windows_measures_them() {
+        let metrics = run(25.0, |_| 0.01);
+        assert_eq!(metrics.max_error_steady, Some([0.01, 0.0, 0.0]));
+        // Ten steps in [20 s, 25 s), each a change of 2 N in X, none in the moments.
+        assert_eq!(metrics.chattering_force, Some(4.0));
+        assert_eq!(metrics.chattering_moment, Some(0.0));
+        assert!((metrics.rms_position_error.unwrap() - 0.01).abs() < 1e-15);
+        assert_eq!(metrics.peak_force_after_10s, Some(1.0));
+    }
+
+    #[test]
+    fn never_settling_is_a_result_not_missing_data() {
+        let metrics = run(10.0, |_| 1.0);
+        assert_eq!(metrics.convergence_time, Some(Settling::Never));
+        assert_eq!(metrics.convergence_time.and_then(Settling::time), None);
+        let json = serde_json::to_value(&metrics).unwrap();
+        assert_eq!(json["convergence_time"], "never");
+        assert!(json["recovery_time"].is_null());
+    }
+
+    #[test]
+    fn a_run_without_samples_has_no_metric() {
+        let metrics = MetricsAccumulator::new(0.5, &Definitions::default()).finish();
+        let json = serde_json::to_value(&metrics).unwrap();
+        for (key, value) in json.as_object().unwrap() {
+            assert!(value.is_null(), "{key}: {value}");
+        }
     }
 }

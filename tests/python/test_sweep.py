@@ -3,6 +3,7 @@ with their line, a study's results equal the same runs one by one through the Ru
 and a study survives a killed worker and an interrupted command with every run once."""
 
 import json
+import math
 import os
 import pathlib
 import signal
@@ -18,6 +19,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "python"))
 import study as study_file  # noqa: E402
 import sweep  # noqa: E402
+import sweep_report  # noqa: E402
 import sweep_results  # noqa: E402
 
 SMOKE = ROOT / "studies" / "smoke.toml"
@@ -187,3 +189,29 @@ def test_the_sweep_command_writes_the_report_and_the_report_command_writes_it_ag
     subprocess.run([sys.executable, str(ROOT / "python" / "sweep_report.py"), str(SMOKE), "--out", str(out),
                     "--fmus", str(fmu_dir)], check=True, capture_output=True, text=True)
     assert (out / "report.md").read_text() == written
+
+
+def test_a_study_of_10_s_runs_reports_no_steady_state_data_rather_than_0(tmp_path, fmu_dir, master, client):
+    """The steady-state windows start at 20 s: 10 s runs have no steady-state error, which
+    the results hold as null and the report shows as no data, not as 0 / 0 / 0."""
+    study = study_file.load(longer_smoke(tmp_path, 4, 10.0), fmu_dir)
+    out = tmp_path / "short"
+    sweep.run_study(study, out, client, master, fmu_dir, progress=False)
+    table = sweep_results.read_results(out)
+    for column in ("max_error_steady", "max_error_steady_x", "chattering_force", "chattering_moment"):
+        assert table.schema.field(column).nullable
+        assert table.column(column).null_count == study.runs, column
+    settled = [t for t in table.column("convergence_time").to_pylist()]
+    assert any(t is not None and math.isfinite(t) for t in settled), "10 s is enough to converge"
+    assert all(t is not None for t in settled), "a run that never converges is +inf, not null"
+    sweep_report.write(study, out, master=master, fmus=fmu_dir)
+    report = (out / "report.md").read_text()
+    lines = report.splitlines()
+    header = next(i for i, line in enumerate(lines) if line.startswith("| controller | runs |"))
+    names = [cell.strip() for cell in lines[header].strip("|").split("|")]
+    for line in lines[header + 2:header + 2 + len(study.controllers)]:
+        cells = dict(zip(names, (cell.strip() for cell in line.strip("|").split("|"))))
+        assert cells["max steady error (m) median / p90 / max"] == "no data", line
+        assert cells["convergence time (s) median / p90 / max"] not in ("no data", "never"), line
+    assert "0 / 0 / 0" not in report
+    assert '"no data": no run has a sample in the metric\'s window' in report
