@@ -23,9 +23,11 @@ def simulate_ssp(ssp_path, stop_time, step_size, outputs=None):
 
 
 def simulate_osp(config_path, stop_time, step_size, outputs=None):
-    """Runs an OspSystemStructure.xml (its FMUs' <modelName>_OspModelDescription.xml next to
-    them, for the variable-group connections) as simulate_ssp runs an SSP. The file's own
-    BaseStepSize is the step: `step_size` only tells how many steps `stop_time` is."""
+    """Runs an OSP system, given as its folder (holding OspSystemStructure.xml, as
+    python/osp_system.py writes it) or as that file, with its FMUs'
+    <modelName>_OspModelDescription.xml next to them for the variable-group connections, as
+    simulate_ssp runs an SSP. The file's own BaseStepSize is the step: `step_size` only
+    tells how many steps `stop_time` is."""
     from libcosimpy.CosimExecution import CosimExecution
 
     return _run(lambda: CosimExecution.from_osp_config_file(str(config_path)), config_path,

@@ -2,6 +2,14 @@
 libcosim's `from_osp_config_file`): the same components, parameter values and connections
 as the SSP (python/ssp.py), from the same scenario file.
 
+Each system is a folder, the OSP convention: the file named exactly OspSystemStructure.xml,
+the FMUs it names by file name beside it (each `source` relative to the folder) and their
+OSP model descriptions beside the FMUs. libcosim takes the folder (or the file) as the
+system, and a folder runs on its own wherever it is copied:
+
+    results/osp/Mcsmc/OspSystemStructure.xml, RovPlant.fmu, RovPlant_OspModelDescription.xml, ...
+    results/osp/Lsm/OspSystemStructure.xml, ...
+
 Where both ends of a connection belong to variable groups of the FMUs' OSP model
 descriptions (<modelName>_OspModelDescription.xml, written by fmu-build next to each FMU),
 with the same name and variables connected one to one, it is written as one
@@ -24,6 +32,8 @@ import scenario  # noqa: E402
 import ssp  # noqa: E402
 
 OSP_MD = "{http://opensimulationplatform.com/MSMI/OSPModelDescription}"
+# The name the OSP tools look for in a system's folder.
+STRUCTURE_FILE = "OspSystemStructure.xml"
 OSP_SYSTEM_NAMESPACE = "http://opensimulationplatform.com/MSMI/OSPSystemStructure"
 
 
@@ -62,8 +72,8 @@ def connections(run, fmu_dir):
 
 
 def system_structure_xml(run, fmu_dir, step=None, stop_time=None):
-    """OspSystemStructure.xml of a scenario.Run, its FMUs referred to by file name (next to
-    it); `step` and `stop_time` default to the run's."""
+    """OspSystemStructure.xml of a scenario.Run, its FMUs referred to by file name (in the
+    system's folder, beside it); `step` and `stop_time` default to the run's."""
     step = run.step if step is None else step
     stop_time = run.stop_time if stop_time is None else stop_time
     group_connections, variable_connections = connections(run, fmu_dir)
@@ -105,30 +115,42 @@ def system_structure_xml(run, fmu_dir, step=None, stop_time=None):
     return "\n".join(out) + "\n"
 
 
-def write_osp_system(fmu_dir, out_dir, run="mcsmc", step=None, stop_time=None):
-    """Writes OspSystemStructure-<Controller>.xml of one run (a scenario.Run or a controller
-    name) into `out_dir`, with the FMUs and their OSP model descriptions beside it, where
-    libcosim looks for them. Returns the file's path."""
+def system_name(run):
+    """The folder name of a run's system: its controller's FMU (Mcsmc, Lsm)."""
+    return run.controller_fmu
+
+
+def write_osp_system(fmu_dir, folder, run="mcsmc", step=None, stop_time=None):
+    """Writes the OSP system of one run (a scenario.Run or a controller name) as the folder
+    `folder`: OspSystemStructure.xml with the FMUs and their OSP model descriptions beside
+    it, where libcosim looks for them. Returns the folder, which libcosim loads as the
+    system (as it loads the file)."""
     if isinstance(run, str):
         run = scenario.Scenario.load().run(run)
-    fmu_dir, out_dir = pathlib.Path(fmu_dir), pathlib.Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
+    fmu_dir, folder = pathlib.Path(fmu_dir), pathlib.Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
     for _, fmu, *_ in ssp.components(run):
         for source in (fmu_dir / f"{fmu}.fmu", osp_model_description_path(fmu_dir, fmu)):
-            if source.resolve() != (out_dir / source.name).resolve():
-                shutil.copyfile(source, out_dir / source.name)
-    path = out_dir / f"OspSystemStructure-{run.controller_fmu}.xml"
-    path.write_text(system_structure_xml(run, fmu_dir, step, stop_time))
-    return path
+            if source.resolve() != (folder / source.name).resolve():
+                shutil.copyfile(source, folder / source.name)
+    (folder / STRUCTURE_FILE).write_text(system_structure_xml(run, fmu_dir, step, stop_time))
+    return folder
+
+
+def write_osp_systems(fmu_dir, out_dir, runs):
+    """Writes each run's system as out_dir/<system_name(run)>/; returns their folders."""
+    return [write_osp_system(fmu_dir, pathlib.Path(out_dir) / system_name(run), run) for run in runs]
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--fmus", required=True, type=pathlib.Path, help="folder of the FMUs built by fmu-build")
-    parser.add_argument("--out", required=True, type=pathlib.Path, help="folder to write the system structures to")
+    parser.add_argument("--out", required=True, type=pathlib.Path,
+                        help="folder to write the systems to, one folder each (OUT/Mcsmc, OUT/Lsm)")
     args = parser.parse_args()
-    for controller in scenario.Scenario.load().data["controllers"]:
-        print(write_osp_system(args.fmus, args.out, controller))
+    paper = scenario.Scenario.load()
+    for folder in write_osp_systems(args.fmus, args.out, [paper.run(c) for c in paper.data["controllers"]]):
+        print(folder / STRUCTURE_FILE)
 
 
 if __name__ == "__main__":

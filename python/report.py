@@ -5,7 +5,8 @@ master (rov-experiment, the `fmi` crate), the 0-20 s window again through fmpy
 (python/fmpy_master.py), the SSP in fmpy, libcosim and ecos, and the OSP system structure
 in libcosim, then writes CSVs, figures, the metrics table (metrics.md, metrics.json) and
 the README's results table (readme_table.md) to results/, with the SSPs
-(Experiment-*.ssp) and the OSP system structures (osp/) they ran.
+(Experiment-*.ssp) and the OSP systems (osp/Mcsmc/, osp/Lsm/, each an
+OspSystemStructure.xml with its FMUs) they ran.
 
     python python/report.py --fmus fmus --out results
 """
@@ -298,10 +299,10 @@ def cross_checks(rust, paper, out):
     wall = time.perf_counter() - started
     checks.append((f"SSP Experiment-Mcsmc.ssp in ecos (Jacobi) vs Rust master (Gauss-Seidel), h = {h}, t = {SSP_STOP:g} s",
                    f"max abs position difference = {position_difference(ecos):.3g} m", f"ecos {wall:.1f} s"))
-    # The OSP system structures (the scenario's step and stop time; run here at the SSPs'
-    # finer step for SSP_STOP, from a copy): libcosim connects the OSP variable groups.
-    for controller in ("mcsmc", "lsm"):
-        osp_system.write_osp_system(rust.fmus, out / "osp", paper.run(controller))
+    # The OSP systems, one folder each (osp/Mcsmc, osp/Lsm; the scenario's step and stop
+    # time; run here at the SSPs' finer step for SSP_STOP, from a copy): libcosim connects
+    # the OSP variable groups.
+    osp_system.write_osp_systems(rust.fmus, out / "osp", [paper.run(c) for c in ("mcsmc", "lsm")])
     with tempfile.TemporaryDirectory() as folder:
         config = osp_system.write_osp_system(rust.fmus, folder, paper.run("mcsmc"), step=SSP_STEP, stop_time=SSP_STOP)
         started = time.perf_counter()

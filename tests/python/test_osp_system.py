@@ -1,7 +1,10 @@
-"""The experiment as an OSP system structure: libcosim loads OspSystemStructure.xml with the
-FMUs' OSP model descriptions (variable-group connections) and runs it exactly as it runs
-the SSP of the same run."""
+"""The experiment as an OSP system structure: one folder per system, holding
+OspSystemStructure.xml, the FMUs it names and their OSP model descriptions; libcosim loads
+the folder (variable-group connections) and runs it exactly as it runs the SSP of the same
+run."""
 
+import shutil
+import subprocess
 import sys
 import xml.etree.ElementTree as ElementTree
 
@@ -23,8 +26,8 @@ OSP = "{http://opensimulationplatform.com/MSMI/OSPSystemStructure}"
 
 @pytest.mark.parametrize("controller", ["mcsmc", "lsm"])
 def test_osp_system_runs_in_libcosim_like_the_ssp(fmu_dir, tmp_path, controller):
-    config = osp_system.write_osp_system(fmu_dir, tmp_path, controller, step=STEP, stop_time=STOP)
-    osp = libcosim_master.simulate_osp(config, stop_time=STOP, step_size=STEP)
+    system = osp_system.write_osp_system(fmu_dir, tmp_path / "system", controller, step=STEP, stop_time=STOP)
+    osp = libcosim_master.simulate_osp(system, stop_time=STOP, step_size=STEP)
     reference = libcosim_master.simulate_ssp(ssp.build_ssp(fmu_dir, tmp_path / "x.ssp", controller),
                                              stop_time=STOP, step_size=STEP)
     eta0 = scenario.Scenario.load().run(controller).plant
@@ -37,8 +40,8 @@ def test_osp_system_runs_in_libcosim_like_the_ssp(fmu_dir, tmp_path, controller)
 
 
 def test_groups_connect_the_ports_and_every_ssp_connection_is_made(fmu_dir, tmp_path):
-    config = osp_system.write_osp_system(fmu_dir, tmp_path, "mcsmc")
-    root = ElementTree.parse(config).getroot()
+    system = osp_system.write_osp_system(fmu_dir, tmp_path, "mcsmc")
+    root = ElementTree.parse(system / "OspSystemStructure.xml").getroot()
     assert float(root.find(f"{OSP}BaseStepSize").text) == scenario.Scenario.load().step()
     groups = {tuple(sorted((e.get("simulator"), e.get("name")) for e in c.iter(f"{OSP}VariableGroup")))
               for c in root.iter(f"{OSP}VariableGroupConnection")}
@@ -59,7 +62,35 @@ def test_groups_connect_the_ports_and_every_ssp_connection_is_made(fmu_dir, tmp_
 
 
 def test_libcosim_needs_the_osp_model_descriptions_for_group_connections(fmu_dir, tmp_path):
-    config = osp_system.write_osp_system(fmu_dir, tmp_path, "mcsmc", step=STEP, stop_time=STOP)
-    (tmp_path / "RovPlant_OspModelDescription.xml").unlink()
+    system = osp_system.write_osp_system(fmu_dir, tmp_path, "mcsmc", step=STEP, stop_time=STOP)
+    (system / "RovPlant_OspModelDescription.xml").unlink()
     with pytest.raises(RuntimeError, match="Cannot find extended model description for Plant"):
-        libcosim_master.simulate_osp(config, stop_time=STOP, step_size=STEP)
+        libcosim_master.simulate_osp(system, stop_time=STOP, step_size=STEP)
+
+
+def test_the_command_writes_one_folder_per_system_that_runs_wherever_it_is_copied(fmu_dir, tmp_path):
+    """python/osp_system.py --out OUT writes OUT/Mcsmc and OUT/Lsm, each with a file named
+    OspSystemStructure.xml whose FMUs (sources relative to the folder) and their OSP model
+    descriptions are in the folder: libcosim runs the folder, or the file, from anywhere."""
+    out = tmp_path / "osp"
+    done = subprocess.run([sys.executable, str(ROOT / "python" / "osp_system.py"), "--fmus", str(fmu_dir),
+                           "--out", str(out)], check=True, capture_output=True, text=True)
+    assert sorted(p.name for p in out.iterdir()) == ["Lsm", "Mcsmc"], "one folder per system, nothing else"
+    assert done.stdout.split() == [str(out / name / "OspSystemStructure.xml") for name in ("Mcsmc", "Lsm")]
+    for name in ("Mcsmc", "Lsm"):
+        folder = out / name
+        root = ElementTree.parse(folder / "OspSystemStructure.xml").getroot()
+        sources = [s.get("source") for s in root.iter(f"{OSP}Simulator")]
+        assert f"{name}.fmu" in sources
+        expected = {"OspSystemStructure.xml"}
+        for source in sources:
+            assert (folder / source).resolve().parent == folder.resolve(), f"{source}: beside the structure"
+            model = source.removesuffix(".fmu")
+            expected |= {source, f"{model}_OspModelDescription.xml"}
+        assert {p.name for p in folder.iterdir()} == expected
+    moved = shutil.copytree(out / "Mcsmc", tmp_path / "elsewhere" / "Mcsmc")
+    shutil.rmtree(out)
+    by_folder = libcosim_master.simulate_osp(moved, stop_time=0.01, step_size=scenario.Scenario.load().step())
+    by_file = libcosim_master.simulate_osp(moved / "OspSystemStructure.xml", stop_time=0.01,
+                                           step_size=scenario.Scenario.load().step())
+    np.testing.assert_array_equal(by_folder, by_file)
