@@ -24,7 +24,7 @@ fn main() -> Result<(), String> {
         ["eta", "nu"].iter().flat_map(|p| (1..=6).map(move |i| format!("{p}[{i}]"))).collect();
     let out_vrs: Vec<u32> = out_names.iter().map(|n| vr(n)).collect::<Result<_, _>>()?;
     let mut plant = Instance::<RovPlant>::new(Logger::silent());
-    let check = |r: Result<_, rov_fmu::fmi::FmiError>| r.map(|_| ()).map_err(|e| e.message);
+    let check = |r: Result<_, rov_fmu::fmi::FmiError>| r.map(|_| ()).map_err(|e| e.into_parts().1);
     check(plant.setup_experiment(None, 0.0, None))?;
     check(plant.enter_initialization_mode())?;
     check(plant.exit_initialization_mode())?;

@@ -214,7 +214,8 @@ fn with_component(c: usize, function: &str, f: impl FnOnce(&mut Component) -> Fm
     let component = unsafe { &mut *component };
     match catch_unwind(AssertUnwindSafe(|| f(&mut *component))) {
         Ok(Ok(s)) => s,
-        Ok(Err(FmiError { status: s, message })) => {
+        Ok(Err(failure)) => {
+            let (s, message) = failure.into_parts();
             component.slave.logger().log(s, Category::for_status(s), &format!("{function}: {message}"));
             s
         }
@@ -335,7 +336,7 @@ pub unsafe fn instantiate(
             std::ptr::null_mut()
         };
         match name {
-            Err(e) => return refuse(e.message),
+            Err(e) => return refuse(e.into_parts().1),
             // FMI 2.0.4 §2.1.5: instanceName must be a non-empty string.
             Ok(n) if n.trim().is_empty() => {
                 return refuse(format!("instanceName must not be empty or blank, got {n:?}"))
@@ -353,7 +354,7 @@ pub unsafe fn instantiate(
         };
         let guid = match unsafe { string(guid, "fmuGUID") } {
             Ok(g) => g,
-            Err(e) => return refuse(e.message),
+            Err(e) => return refuse(e.into_parts().1),
         };
         let Some(entry) = catalogue.entries().iter().find(|entry| (entry.info)().guid == guid) else {
             return refuse(format!(
@@ -977,7 +978,7 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
             newDiscreteStatesNeeded: 0,
             terminateSimulation: update.terminate.is_some() as sys::fmi2Boolean,
             nominalsOfContinuousStatesChanged: 0,
-            valuesOfContinuousStatesChanged: 0,
+            valuesOfContinuousStatesChanged: update.states_changed as sys::fmi2Boolean,
             nextEventTimeDefined: update.next_time_event.is_some() as sys::fmi2Boolean,
             nextEventTime: update.next_time_event.unwrap_or(0.0),
         };

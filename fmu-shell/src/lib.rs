@@ -54,16 +54,35 @@ pub enum Status {
 
 /// A call that did not succeed: the status it returns and why, for the log.
 /// This is the one error type of the FMI layer; the ABI shell turns it into a status
-/// and a log line in one place.
+/// and a log line in one place. It is one pointer wide, so that a result passes in
+/// registers on the path every call takes (a call that succeeds).
 #[derive(Debug, Clone, PartialEq)]
-pub struct FmiError {
+pub struct FmiError(Box<Failure>);
+
+/// What an [`FmiError`] holds (its fields read through it: `error.status`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Failure {
     pub status: Status,
     pub message: String,
 }
 
 impl FmiError {
+    #[cold]
     pub fn new(status: Status, message: impl Into<String>) -> Self {
-        Self { status, message: message.into() }
+        Self(Box::new(Failure { status, message: message.into() }))
+    }
+
+    /// The status and the message.
+    pub fn into_parts(self) -> (Status, String) {
+        let Failure { status, message } = *self.0;
+        (status, message)
+    }
+}
+
+impl std::ops::Deref for FmiError {
+    type Target = Failure;
+    fn deref(&self) -> &Failure {
+        &self.0
     }
 }
 

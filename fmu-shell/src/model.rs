@@ -243,14 +243,17 @@ pub trait Model: Sized + Send + Clone + 'static {
     }
 }
 
-/// What a model says at an event (Model Exchange's fmi2EventInfo, in the parts these
-/// models use: no discrete states, no jumps of the continuous state).
+/// What a model says at an event (Model Exchange's fmi2EventInfo, without discrete
+/// states that need another event iteration).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct EventUpdate {
     /// The simulation cannot go on, and why.
     pub terminate: Option<String>,
     /// The time of the next time event, if there is one.
     pub next_time_event: Option<f64>,
+    /// The event moved the continuous states (a bounce, a reset): the master's solver
+    /// must read them again (`valuesOfContinuousStatesChanged`).
+    pub states_changed: bool,
 }
 
 /// A model's declaration, made once per process.

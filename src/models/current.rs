@@ -140,7 +140,7 @@ impl Model for Current {
             self.law.advance(time - self.time);
             self.time = time;
         }
-        Ok(EventUpdate { terminate: None, next_time_event: Some(self.time + period) })
+        Ok(EventUpdate { next_time_event: Some(self.time + period), ..EventUpdate::default() })
     }
 
     /// [V, time, words drawn].

@@ -188,7 +188,7 @@ impl Model for RovPlant {
                 PITCH_EVENT.to_degrees()
             )
         });
-        Ok(EventUpdate { terminate, next_time_event: None })
+        Ok(EventUpdate { terminate, ..EventUpdate::default() })
     }
 
     fn step(&mut self, p: &Ports, values: &Values, _time: f64, h: f64) -> Result<(), String> {

@@ -113,7 +113,7 @@ impl Model for Trajectory {
     /// instead of integrating across the jump.
     fn event(&mut self, _p: &Ports, _values: &Values, time: f64) -> Result<EventUpdate, String> {
         let next = matches!(self, Self::Paper) && time < PAPER_SWITCH_TIME;
-        Ok(EventUpdate { terminate: None, next_time_event: next.then_some(PAPER_SWITCH_TIME) })
+        Ok(EventUpdate { next_time_event: next.then_some(PAPER_SWITCH_TIME), ..EventUpdate::default() })
     }
 
     fn evaluate(&self, p: &Ports, values: &mut Values, time: f64) -> Result<(), String> {

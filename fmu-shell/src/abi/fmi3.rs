@@ -122,7 +122,7 @@ unsafe fn instantiate(
             std::ptr::null_mut()
         };
         match name {
-            Err(e) => return refuse(e.message),
+            Err(e) => return refuse(e.into_parts().1),
             Ok(n) if n.trim().is_empty() => {
                 return refuse(format!("instanceName must not be empty or blank, got {n:?}"))
             }
@@ -133,7 +133,7 @@ unsafe fn instantiate(
         };
         let token = match unsafe { string(token, "instantiationToken") } {
             Ok(t) => t,
-            Err(e) => return refuse(e.message),
+            Err(e) => return refuse(e.into_parts().1),
         };
         let Some(model) = fmi3_models(catalogue).iter().find(|m| m.token == token) else {
             return refuse(format!(
@@ -783,7 +783,7 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
         need_update[0] = 0;
         terminate[0] = u8::from(update.terminate.is_some());
         nominals[0] = 0;
-        values[0] = 0;
+        values[0] = u8::from(update.states_changed);
         time_defined[0] = u8::from(update.next_time_event.is_some());
         time[0] = update.next_time_event.unwrap_or(0.0);
         Ok(status)

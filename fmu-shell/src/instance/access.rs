@@ -10,7 +10,8 @@ use crate::{FmiError, FmiResult, Status};
 /// A reference list that passed the checks for one kind of call, and what it touches.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub(super) struct CheckedReferences {
-    call: Option<(BaseType, bool, bool)>,
+    /// Which kind of call it was checked for ([`call_key`]); 0 for an empty slot.
+    key: u8,
     vrs: Vec<u32>,
     touches: Touches,
 }
@@ -28,15 +29,50 @@ pub(super) struct Touches {
     pub run: Option<u32>,
 }
 
+/// The kind of a get/set call, as the checks of a reference list depend on it: the base
+/// type, read or write, and (for writes) whether the instance is past initialization;
+/// 1 to [`CALL_KEYS`] − 1.
+#[inline(always)]
+fn call_key(base: BaseType, write: bool, initialized: bool) -> u8 {
+    1 + base as u8 * 4 + (write as u8) * 2 + initialized as u8
+}
+
+/// One more than the largest [`call_key`].
+pub(super) const CALL_KEYS: usize = 17;
+
+/// `a == b` for the short lists masters pass, without a call to memcmp.
+#[inline(always)]
+fn same_references(a: &[u32], b: &[u32]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).fold(0, |differ, (x, y)| differ | (x ^ y)) == 0
+}
+
 impl<M: Model> Instance<M> {
     /// Checks every value reference of a get/set call before anything is touched, and
-    /// tells what the list contains.
+    /// tells what the list contains. Masters pass the same few lists over and over: the
+    /// list that passed last for this kind of call, then the others kept, are tried first.
+    #[inline(always)]
     fn check_references(&mut self, vrs: &[u32], base: BaseType, write: bool) -> FmiResult<Touches> {
         let initialized = !matches!(self.state, State::Instantiated | State::InitializationMode);
-        let call = Some((base, write, initialized));
-        if let Some(hit) = self.checked.iter().find(|c| c.call == call && c.vrs == vrs) {
-            return Ok(hit.touches);
+        let key = call_key(base, write, initialized);
+        let last = &self.checked[self.last_checked[key as usize] as usize];
+        if last.key == key && same_references(&last.vrs, vrs) {
+            return Ok(last.touches);
         }
+        self.check_references_again(vrs, base, write, key)
+    }
+
+    fn check_references_again(
+        &mut self,
+        vrs: &[u32],
+        base: BaseType,
+        write: bool,
+        key: u8,
+    ) -> FmiResult<Touches> {
+        if let Some(i) = self.checked.iter().position(|c| c.key == key && same_references(&c.vrs, vrs)) {
+            self.last_checked[key as usize] = i as u8;
+            return Ok(self.checked[i].touches);
+        }
+        let initialized = !matches!(self.state, State::Instantiated | State::InitializationMode);
         let info = &self.def.info;
         let mut touches = Touches::default();
         for &vr in vrs {
@@ -58,12 +94,14 @@ impl<M: Model> Instance<M> {
             Some(&first) if vrs.iter().zip(first..).all(|(&vr, expected)| vr == expected) => Some(first),
             _ => None,
         };
-        let slot = &mut self.checked[self.next_checked];
-        slot.call = call;
+        let i = self.next_checked;
+        let slot = &mut self.checked[i];
+        slot.key = key;
         slot.vrs.clear();
         slot.vrs.extend_from_slice(vrs);
         slot.touches = touches;
-        self.next_checked = (self.next_checked + 1) % self.checked.len();
+        self.last_checked[key as usize] = i as u8;
+        self.next_checked = (i + 1) % self.checked.len();
         Ok(touches)
     }
 
@@ -91,14 +129,14 @@ impl<M: Model> Instance<M> {
     }
 
     /// The checks of a read, and the outputs it needs brought up to date.
-    #[inline]
+    #[inline(always)]
     fn read(&mut self, vrs: &[u32], call: Call, base: BaseType) -> FmiResult<Touches> {
         self.require(call)?;
         let touches = self.check_references(vrs, base, false)?;
-        if touches.output {
+        if touches.output && !self.outputs_current {
             self.ensure_outputs()?;
         }
-        if touches.derivative {
+        if touches.derivative && !self.derivatives_current {
             self.ensure_derivative_outputs()?;
         }
         Ok(touches)

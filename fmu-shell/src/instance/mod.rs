@@ -144,6 +144,9 @@ pub struct Instance<M: Model> {
     /// Reference lists that passed the checks recently: masters pass the same few lists
     /// every step, so a repeat costs one comparison.
     checked: [CheckedReferences; 4],
+    /// The slot that matched or was filled last for each kind of call, and the one to
+    /// fill next.
+    last_checked: [u8; access::CALL_KEYS],
     next_checked: usize,
     /// What a step of a model with a state of its own changes ([`Model::save_state_into`]),
     /// kept to undo a step whose outputs are not finite; or, for a model that keeps no
@@ -202,6 +205,7 @@ impl<M: Model> Instance<M> {
             x_dot: vec![0.0; def.info.states.len()],
             last_step_status: Status::Ok,
             checked: Default::default(),
+            last_checked: [0; access::CALL_KEYS],
             next_checked: 0,
             undo: Vec::new(),
             undo_model: None,
