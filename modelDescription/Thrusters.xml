@@ -2,11 +2,11 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Thrusters"
-  guid="{79603ee7-db6b-53ba-ace1-1e62ffb72bf3}"
+  guid="{18b233e0-d9bc-5b7c-9e99-a600eda2dd2f}"
   description="Eight T200 thrusters of a BlueROV2 Heavy: allocation, limits and lag (docs/actuators.md E11, E12)"
   generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured"
-  numberOfEventIndicators="0">
+  numberOfEventIndicators="1">
   <ModelExchange
     modelIdentifier="Thrusters"
     needsExecutionTool="false"
@@ -132,7 +132,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 21 -->
-    <ScalarVariable name="saturated" valueReference="20" description="Any thruster&apos;s command at its limit" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="saturated" valueReference="20" description="Any thruster&apos;s command at its limit (in model exchange: at the last event)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- 22 -->

@@ -613,6 +613,9 @@ pub struct ModelInfo {
     /// the same as runs of consecutive value references.
     pub outputs: Vec<u32>,
     pub output_runs: Runs,
+    /// The discrete outputs (Boolean, Integer, Enumeration): in model exchange they change
+    /// at events only, and hold their value in continuous-time mode.
+    pub discrete_outputs: Vec<u32>,
     /// Whether any variable is an input (then the outputs after a step wait for them).
     pub has_inputs: bool,
     /// Model Exchange: the continuous states and their derivatives, pairwise, in the order
@@ -657,6 +660,11 @@ impl ModelInfo {
             description,
             access: variables.iter().map(Access::of).collect(),
             output_runs: Runs::of(&outputs),
+            discrete_outputs: (0..)
+                .zip(&variables)
+                .filter(|(_, v)| v.causality == Causality::Output && v.variability == Variability::Discrete)
+                .map(|(vr, _)| vr)
+                .collect(),
             outputs,
             has_inputs: variables.iter().any(|v| v.causality == Causality::Input),
             derivative_index: DerivativeIndex::new(&variables, &states),

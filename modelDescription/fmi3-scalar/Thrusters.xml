@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Thrusters"
-  instantiationToken="{9e947412-abd8-5583-b3f8-2d682301ee1c}"
+  instantiationToken="{df68809a-3abd-5c69-9be0-83ee92e204da}"
   description="Eight T200 thrusters of a BlueROV2 Heavy: allocation, limits and lag (docs/actuators.md E11, E12)"
   generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured">
@@ -82,7 +82,7 @@
     <Float64 name="thrust[6]" valueReference="17" description="Thrust of thruster 6" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
     <Float64 name="thrust[7]" valueReference="18" description="Thrust of thruster 7" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
     <Float64 name="thrust[8]" valueReference="19" description="Thrust of thruster 8" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
-    <Boolean name="saturated" valueReference="20" description="Any thruster&apos;s command at its limit" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="saturated" valueReference="20" description="Any thruster&apos;s command at its limit (in model exchange: at the last event)" causality="output" variability="discrete" initial="calculated"/>
     <Float64 name="scale" valueReference="21" description="alpha: the fraction of tau_cmd commanded (1 when producible)" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="lag.x[1]" valueReference="22" description="Lag state 1 of thruster 1" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="lag.x[2]" valueReference="23" description="Lag state 2 of thruster 1" causality="output" variability="continuous" initial="calculated"/>
@@ -185,6 +185,7 @@
     <Int32 name="dynamics" valueReference="120" description="How each thrust follows its command (1 = none, 2 = first_order, 3 = von_benzon)" causality="parameter" variability="fixed" min="1" max="3" start="2"/>
     <Float64 name="time_constant" valueReference="121" description="T of first_order" causality="parameter" variability="fixed" declaredType="s" min="2.2250738585072014e-308" start="0.02"/>
     <Float64 name="time" valueReference="122" description="Simulation time" causality="independent" variability="continuous"/>
+    <Float64 name="event_indicators[1]" valueReference="123" description="Event indicator (model exchange): an event occurs where it changes sign" causality="local" variability="continuous" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="6" dependencies="0 1 2 3 4 5" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
@@ -339,5 +340,6 @@
     <InitialUnknown valueReference="67" dependencies="0 1 2 3 4 5 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="68" dependencies="0 1 2 3 4 5 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="69" dependencies="0 1 2 3 4 5 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <EventIndicator valueReference="123"/>
   </ModelStructure>
 </fmiModelDescription>

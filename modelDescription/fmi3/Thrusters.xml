@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Thrusters"
-  instantiationToken="{8438b45b-85f8-5ac0-bc88-a36ea9d9dbe0}"
+  instantiationToken="{74968517-32c4-5590-a73b-deda169df731}"
   description="Eight T200 thrusters of a BlueROV2 Heavy: allocation, limits and lag (docs/actuators.md E11, E12)"
   generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured">
@@ -71,7 +71,7 @@
     <Float64 name="thrust" valueReference="2" description="Thrust of thruster 1" causality="output" variability="continuous" initial="calculated" declaredType="N">
       <Dimension start="8"/>
     </Float64>
-    <Boolean name="saturated" valueReference="3" description="Any thruster&apos;s command at its limit" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="saturated" valueReference="3" description="Any thruster&apos;s command at its limit (in model exchange: at the last event)" causality="output" variability="discrete" initial="calculated"/>
     <Float64 name="scale" valueReference="4" description="alpha: the fraction of tau_cmd commanded (1 when producible)" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="lag.x" valueReference="5" description="Lag state 1 of thruster 1" causality="output" variability="continuous" initial="calculated">
       <Dimension start="24"/>
@@ -132,6 +132,9 @@
     <Int32 name="dynamics" valueReference="25" description="How each thrust follows its command (1 = none, 2 = first_order, 3 = von_benzon)" causality="parameter" variability="fixed" min="1" max="3" start="2"/>
     <Float64 name="time_constant" valueReference="26" description="T of first_order" causality="parameter" variability="fixed" declaredType="s" min="2.2250738585072014e-308" start="0.02"/>
     <Float64 name="time" valueReference="27" description="Simulation time" causality="independent" variability="continuous"/>
+    <Float64 name="event_indicators" valueReference="28" description="Event indicator (model exchange): an event occurs where it changes sign" causality="local" variability="continuous" initial="calculated">
+      <Dimension start="1"/>
+    </Float64>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="1" dependencies="0" dependenciesKind="dependent"/>
@@ -147,5 +150,6 @@
     <InitialUnknown valueReference="4" dependencies="0 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="5" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="6" dependencies="0 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <EventIndicator valueReference="28"/>
   </ModelStructure>
 </fmiModelDescription>

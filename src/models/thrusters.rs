@@ -70,6 +70,7 @@ impl Model for Thrusters {
     const DEFAULT_EXPERIMENT: DefaultExperiment =
         DefaultExperiment { start_time: 0.0, stop_time: 20.0, tolerance: None, step_size: 0.01 };
     const HAS_STATE: bool = true;
+    const EVENT_INDICATORS: usize = 1;
     type Ports = Ports;
 
     fn declare(t: &mut TableBuilder) -> Ports {
@@ -78,7 +79,10 @@ impl Model for Thrusters {
             tau_cmd: t.input6("tau_cmd", &BODY_FORCE, "Requested force and moment in the body frame"),
             tau: t.output6("tau", &BODY_FORCE, "Force and moment the thrusters produce, B f"),
             thrust: outputs(t, "thrust", Some("N"), |i| format!("Thrust of thruster {}", i + 1)),
-            saturated: t.boolean_output("saturated", "Any thruster's command at its limit"),
+            saturated: t.boolean_output(
+                "saturated",
+                "Any thruster's command at its limit (in model exchange: at the last event)",
+            ),
             scale: t.output("scale", None, "alpha: the fraction of tau_cmd commanded (1 when producible)"),
             lag_state: outputs(t, "lag.x", None, |k| {
                 format!("Lag state {} of thruster {}", k % 3 + 1, of(k))
@@ -165,6 +169,13 @@ impl Model for Thrusters {
         for (slot, rate) in x_dot.iter_mut().zip(rates) {
             *slot = rate;
         }
+        Ok(())
+    }
+
+    /// z = the allocated commands' distance to the nearest limit: `saturated` changes
+    /// where z crosses 0, and a model-exchange master holds it between those events.
+    fn event_indicators(&self, p: &Ports, values: &Values, _time: f64, z: &mut [f64]) -> Result<(), String> {
+        z[0] = self.allocator.saturation_margin(&self.allocate(&values.vec6(p.tau_cmd)).thrust);
         Ok(())
     }
 

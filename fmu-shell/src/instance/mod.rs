@@ -140,6 +140,8 @@ pub struct Instance<M: Model> {
     /// they are read ([`Model::derivatives`]), and their buffer.
     derivatives_current: bool,
     x_dot: Vec<f64>,
+    /// The discrete outputs' values while the model evaluates in continuous-time mode.
+    held: Vec<f64>,
     last_step_status: Status,
     /// Reference lists that passed the checks recently: masters pass the same few lists
     /// every step, so a repeat costs one comparison.
@@ -153,7 +155,8 @@ pub struct Instance<M: Model> {
     /// numbers there, the model itself.
     undo: Vec<f64>,
     undo_model: Option<M>,
-    /// Seed and result stores of fmi2GetDirectionalDerivative, one slot per variable.
+    /// Seed and result stores of fmi2GetDirectionalDerivative, one slot per variable;
+    /// empty until the first call.
     scratch: (Values, Values),
     /// The model's Jacobian ([`Model::jacobian`]), allocated on first use, and whether it
     /// belongs to the current state, inputs and time.
@@ -188,7 +191,6 @@ impl<M: Model> Instance<M> {
     /// An instance of `fmu_type` made through the functions of `version`.
     pub fn with_version(logger: Logger, fmu_type: FmuType, version: FmiVersion) -> Self {
         let def = definition::<M>();
-        let n = def.info.variables.len();
         Self {
             def,
             fmu_type,
@@ -203,13 +205,14 @@ impl<M: Model> Instance<M> {
             outputs_current: false,
             derivatives_current: false,
             x_dot: vec![0.0; def.info.states.len()],
+            held: vec![0.0; def.info.discrete_outputs.len()],
             last_step_status: Status::Ok,
             checked: Default::default(),
             last_checked: [0; access::CALL_KEYS],
             next_checked: 0,
             undo: Vec::new(),
             undo_model: None,
-            scratch: (Values::zeros(n), Values::zeros(n)),
+            scratch: (Values::zeros(0), Values::zeros(0)),
             jacobian: Vec::new(),
             jacobian_current: false,
             unknown_rows: Default::default(),
@@ -298,7 +301,22 @@ impl<M: Model> Instance<M> {
     fn evaluate_outputs(&mut self, time: f64) -> Result<(), String> {
         let def = self.def;
         let model = self.model.as_ref().expect("a model exists when outputs are evaluated");
+        // Between events the discrete outputs keep the values of the last event (FMI 2.0
+        // §3.1, FMI 3.0 §3.1): the master's event indicators tell it when they change.
+        let hold = self.state == ContinuousTimeMode && !def.info.discrete_outputs.is_empty();
+        if hold {
+            let store = self.values.as_slice();
+            for (held, &vr) in self.held.iter_mut().zip(&def.info.discrete_outputs) {
+                *held = store[vr as usize];
+            }
+        }
         model.evaluate(&def.ports, &mut self.values, time)?;
+        if hold {
+            let store = self.values.as_mut_slice();
+            for (&held, &vr) in self.held.iter().zip(&def.info.discrete_outputs) {
+                store[vr as usize] = held;
+            }
+        }
         finite(&def.info, &self.values, &def.info.output_runs)?;
         self.outputs_current = true;
         Ok(())

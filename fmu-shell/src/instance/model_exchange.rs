@@ -145,6 +145,10 @@ impl<M: Model> Instance<M> {
     pub(super) fn enter_event_mode(&mut self) -> FmiResult {
         self.model_exchange(Call::EnterEventMode)?;
         self.state = State::EventMode;
+        if !self.def.info.discrete_outputs.is_empty() {
+            // Evaluated in event mode, the discrete outputs take their new values.
+            self.outputs_stale();
+        }
         Ok(Status::Ok)
     }
 
@@ -171,6 +175,10 @@ impl<M: Model> Instance<M> {
 
     pub(super) fn enter_continuous_time_mode(&mut self) -> FmiResult {
         self.model_exchange(Call::EnterContinuousTimeMode)?;
+        // The discrete outputs take their values at the event, before they are held.
+        if !self.def.info.discrete_outputs.is_empty() {
+            self.ensure_outputs()?;
+        }
         self.state = State::ContinuousTimeMode;
         Ok(Status::Ok)
     }

@@ -142,8 +142,22 @@ impl Allocator {
 
     /// Whether any thrust is at one of its limits (within the round-off slack).
     pub fn saturated(&self, thrust: &Thrusts) -> bool {
-        let slack = self.tolerance.max(1e-12 * (self.limits.max - self.limits.min));
+        let slack = self.slack();
         thrust.iter().any(|&f| f >= self.limits.max - slack || f <= self.limits.min + slack)
+    }
+
+    /// How far the thrusts are from the nearest limit (less the slack): continuous in the
+    /// thrusts, and ≤ 0 exactly when [`Allocator::saturated`]. A model-exchange solver
+    /// finds its zero crossings (docs/actuators.md, Outputs).
+    pub fn saturation_margin(&self, thrust: &Thrusts) -> f64 {
+        let slack = self.slack();
+        thrust.iter().fold(f64::INFINITY, |margin, &f| {
+            margin.min(self.limits.max - slack - f).min(f - (self.limits.min + slack))
+        })
+    }
+
+    fn slack(&self) -> f64 {
+        self.tolerance.max(1e-12 * (self.limits.max - self.limits.min))
     }
 
     /// E11: τ = B f.
