@@ -309,6 +309,44 @@ fn freed_and_foreign_instances_do_not_crash() {
     }
 }
 
+/// 100 000 instances of one FMU in one process: far beyond the first chunk of the
+/// instance table, which grows; each handle names its own instance, a handle inside a
+/// grown chunk is checked like one in the first, and freed handles are refused.
+#[test]
+fn a_hundred_thousand_instances_fit_in_one_process() {
+    use rov_fmu::fmi::Model;
+    let lib = library();
+    let info = rov_fmu::models::Trajectory::info();
+    let n = 100_000;
+    let instances: Vec<sys::fmi2Component> =
+        (0..n).map(|_| Raw::instantiate_silent(info, sys::fmi2Type_fmi2CoSimulation)).collect();
+    let mut handles: Vec<usize> = instances.iter().map(|&c| c as usize).collect();
+    handles.sort_unstable();
+    handles.dedup();
+    assert_eq!(handles.len(), n, "every instance has a handle of its own");
+    let eta_d = info.by_name("eta_d[1]").unwrap();
+    for &c in [instances[0], instances[n / 2], instances[n - 1]].iter() {
+        unsafe {
+            assert_eq!(lib.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
+            assert_eq!(lib.fmi2EnterInitializationMode(c), OK);
+            assert_eq!(lib.fmi2ExitInitializationMode(c), OK);
+            assert_eq!(lib.fmi2DoStep(c, 0.0, 0.5, 1), OK);
+            let mut x = f64::NAN;
+            assert_eq!(lib.fmi2GetReal(c, &eta_d, 1, &mut x), OK);
+            assert!(x.is_finite());
+        }
+    }
+    // A handle between two slots of a grown chunk is no instance.
+    let between = (instances[n - 1] as usize + 1) as sys::fmi2Component;
+    unsafe {
+        assert_eq!(lib.fmi2Reset(between), ERROR);
+        for &c in &instances {
+            lib.fmi2FreeInstance(c);
+        }
+        assert_eq!(lib.fmi2Reset(instances[n - 1]), ERROR, "a freed instance");
+    }
+}
+
 #[test]
 fn freeing_an_instance_frees_its_fmu_states() {
     let owner = Raw::initialized("state-owner");

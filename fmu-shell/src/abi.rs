@@ -121,25 +121,79 @@ struct SavedState {
     state: Box<dyn Any + Send>,
 }
 
-/// Instances live in a fixed table of slots: the `fmi2Component` a master holds is the
-/// address of a slot, which is static memory and so always safe to read. A pointer
-/// outside the table, or a slot that is empty (never used, or freed), is refused before
-/// anything is dereferenced; the check is a range test and one atomic load.
-pub const MAX_INSTANCES: usize = 4096;
+/// Instances live in a table of slots: the `fmi2Component` a master holds is the address
+/// of a slot, memory that is never freed and so always safe to read. A pointer outside
+/// the table, or a slot that is empty (never used, or freed), is refused before anything
+/// is dereferenced; the check is a range test per chunk of slots and one atomic load.
+///
+/// The table grows by chunks, each twice the size of the one before: the first, of
+/// [`FIRST_CHUNK`] slots, is static; the others are allocated when the slots before them
+/// are all taken, and kept for the life of the process (8 bytes a slot). [`CHUNKS`]
+/// chunks hold 4096 · (2³² − 1) instances: memory runs out long before the table.
+const FIRST_CHUNK: usize = 4096;
+const CHUNKS: usize = 32;
 
 struct Slot(AtomicPtr<Component>);
 
-static SLOTS: [Slot; MAX_INSTANCES] = [const { Slot(AtomicPtr::new(std::ptr::null_mut())) }; MAX_INSTANCES];
+impl Slot {
+    const fn empty() -> Slot {
+        Slot(AtomicPtr::new(std::ptr::null_mut()))
+    }
+}
+
+static FIRST_SLOTS: [Slot; FIRST_CHUNK] = [const { Slot::empty() }; FIRST_CHUNK];
+/// The first slot of each chunk after the first, once allocated.
+static CHUNK_STARTS: [AtomicPtr<Slot>; CHUNKS] = [const { AtomicPtr::new(std::ptr::null_mut()) }; CHUNKS];
+/// How many chunks exist (1 to [`CHUNKS`]); they only ever grow, under [`GROWING`].
+static CHUNKS_MADE: AtomicUsize = AtomicUsize::new(1);
+static GROWING: Mutex<()> = Mutex::new(());
+/// Where the search for a free slot starts: after the slot filled last.
+static NEXT_FREE: AtomicUsize = AtomicUsize::new(0);
+
+/// Chunk `k`'s slots (`k` < [`CHUNKS_MADE`]).
+fn chunk(k: usize) -> &'static [Slot] {
+    if k == 0 {
+        return &FIRST_SLOTS;
+    }
+    let start = CHUNK_STARTS[k].load(Ordering::Acquire);
+    // SAFETY: chunk k < CHUNKS_MADE was leaked from a boxed slice of FIRST_CHUNK << k
+    // slots before CHUNKS_MADE counted it, and is never freed.
+    unsafe { std::slice::from_raw_parts(start, FIRST_CHUNK << k) }
+}
 
 /// The slot a component handle names, if it is one of ours.
 fn slot(c: sys::fmi2Component) -> Option<&'static Slot> {
-    let base = SLOTS.as_ptr() as usize;
-    let offset = (c as usize).checked_sub(base)?;
     let size = std::mem::size_of::<Slot>();
-    if offset % size != 0 {
-        return None;
+    (0..CHUNKS_MADE.load(Ordering::Acquire)).find_map(|k| {
+        let slots = chunk(k);
+        let offset = (c as usize).checked_sub(slots.as_ptr() as usize)?;
+        if offset % size != 0 {
+            return None;
+        }
+        slots.get(offset / size)
+    })
+}
+
+/// The slot of index `i` counted over all chunks in order: chunk k starts at
+/// FIRST_CHUNK · (2ᵏ − 1).
+fn slot_at(i: usize) -> &'static Slot {
+    let k = (i / FIRST_CHUNK + 1).ilog2() as usize;
+    &chunk(k)[i - FIRST_CHUNK * ((1 << k) - 1)]
+}
+
+/// Allocates chunk `made` unless another thread has done so; false when the table is full.
+fn grow(made: usize) -> bool {
+    let _only_one = GROWING.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+    if CHUNKS_MADE.load(Ordering::Acquire) != made {
+        return true;
     }
-    SLOTS.get(offset / size)
+    if made == CHUNKS {
+        return false;
+    }
+    let slots: &'static mut [Slot] = Box::leak((0..FIRST_CHUNK << made).map(|_| Slot::empty()).collect());
+    CHUNK_STARTS[made].store(slots.as_mut_ptr(), Ordering::Release);
+    CHUNKS_MADE.store(made + 1, Ordering::Release);
+    true
 }
 
 /// Saved FMU states by handle. A handle is a token, never an address: it is never
@@ -236,17 +290,32 @@ fn with_component(c: usize, function: &str, f: impl FnOnce(&mut Component) -> Fm
     }
 }
 
-/// Puts a new instance into a free slot; its handle, or why there is none.
+/// Puts a new instance into a free slot, growing the table when every slot is taken; its
+/// handle, or the instance back if the table cannot grow.
 fn register(component: Component) -> Result<*mut std::ffi::c_void, Component> {
     let component = Box::into_raw(Box::new(component));
-    let free = SLOTS.iter().find(|s| {
-        s.0.compare_exchange(std::ptr::null_mut(), component, Ordering::AcqRel, Ordering::Acquire).is_ok()
-    });
-    match free {
-        Some(s) => Ok(s as *const Slot as *mut std::ffi::c_void),
-        // SAFETY: just made by Box::into_raw and never shared.
-        None => Err(*unsafe { Box::from_raw(component) }),
+    loop {
+        let made = CHUNKS_MADE.load(Ordering::Acquire);
+        let total = FIRST_CHUNK * ((1 << made) - 1);
+        let start = NEXT_FREE.load(Ordering::Relaxed);
+        let taken = (0..total).map(|i| (start + i) % total).find(|&i| {
+            let s = slot_at(i);
+            s.0.compare_exchange(std::ptr::null_mut(), component, Ordering::AcqRel, Ordering::Acquire).is_ok()
+        });
+        if let Some(i) = taken {
+            NEXT_FREE.store(i + 1, Ordering::Relaxed);
+            return Ok(slot_at(i) as *const Slot as *mut std::ffi::c_void);
+        }
+        if !grow(made) {
+            // SAFETY: just made by Box::into_raw and never shared.
+            return Err(*unsafe { Box::from_raw(component) });
+        }
     }
+}
+
+/// Why [`register`] refused: the table holds as many instances as it can.
+fn table_full() -> String {
+    format!("this process already holds {} instances", FIRST_CHUNK * ((1 << CHUNKS) - 1))
 }
 
 fn fail(message: impl Into<String>) -> FmiError {
@@ -366,7 +435,7 @@ pub unsafe fn instantiate(
             layout: None,
         }) {
             Ok(handle) => handle,
-            Err(_) => refuse(format!("this process already holds {MAX_INSTANCES} instances")),
+            Err(_) => refuse(table_full()),
         }
     });
     result.unwrap_or(std::ptr::null_mut())

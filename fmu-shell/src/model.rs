@@ -31,14 +31,17 @@ impl Values {
         Self { data: vec![0.0; n] }
     }
 
+    #[inline]
     pub fn real(&self, port: RealRef) -> f64 {
         self.data[port.0 as usize]
     }
 
+    #[inline]
     pub fn integer(&self, port: IntegerRef) -> i32 {
         self.data[port.0 as usize] as i32
     }
 
+    #[inline]
     pub fn boolean(&self, port: BooleanRef) -> bool {
         self.data[port.0 as usize] != 0.0
     }
@@ -50,39 +53,47 @@ impl Values {
         port.1.variant(code).ok_or_else(|| format!("{code} is not an item of {}", port.1.type_name))
     }
 
+    #[inline]
     pub fn vec3(&self, port: Vec3Ref) -> Vector3<f64> {
         let i = port.0 as usize;
         Vector3::from_column_slice(&self.data[i..i + 3])
     }
 
+    #[inline]
     pub fn vec6(&self, port: Vec6Ref) -> Vector6<f64> {
         let i = port.0 as usize;
         Vector6::from_column_slice(&self.data[i..i + 6])
     }
 
     /// The values of a block, in declaration order.
+    #[inline]
     pub fn block(&self, port: BlockRef) -> &[f64] {
         let range = port.vrs();
         &self.data[range.start as usize..range.end as usize]
     }
 
+    #[inline]
     pub fn set_boolean(&mut self, port: BooleanRef, value: bool) {
         self.data[port.0 as usize] = if value { 1.0 } else { 0.0 };
     }
 
+    #[inline]
     pub fn set_real(&mut self, port: RealRef, value: f64) {
         self.data[port.0 as usize] = value;
     }
 
+    #[inline]
     pub fn set_vec6(&mut self, port: Vec6Ref, value: &Vector6<f64>) {
         let i = port.0 as usize;
         self.data[i..i + 6].copy_from_slice(value.as_slice());
     }
 
+    #[inline]
     pub fn as_slice(&self) -> &[f64] {
         &self.data
     }
 
+    #[inline]
     pub fn as_mut_slice(&mut self) -> &mut [f64] {
         &mut self.data
     }

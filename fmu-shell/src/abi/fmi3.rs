@@ -19,7 +19,7 @@ use fmi_sys::fmi3 as sys3;
 
 use super::{
     fail, fmu_state, free_instance, register, slice, slice_mut, string, with_component, Component,
-    MasterLogger, MAX_INSTANCES,
+    MasterLogger,
 };
 use crate::instance::{FmiVersion, FmuType, Slave};
 use crate::layout::{Form, Layout};
@@ -147,7 +147,7 @@ unsafe fn instantiate(
         };
         match register(component) {
             Ok(handle) => handle,
-            Err(_) => refuse(format!("this process already holds {MAX_INSTANCES} instances")),
+            Err(_) => refuse(super::table_full()),
         }
     }));
     result.unwrap_or(std::ptr::null_mut())

@@ -3,7 +3,7 @@
 
 use super::{all_finite, error, Call, Instance};
 use crate::jacobian::Jacobian;
-use crate::model::Model;
+use crate::model::{Model, Values};
 use crate::{FmiResult, Status};
 
 impl<M: Model> Instance<M> {
@@ -112,8 +112,12 @@ impl<M: Model> Instance<M> {
         out: &mut [f64],
     ) -> FmiResult<()> {
         let (def, time) = (self.def, self.time);
-        // Scratch stores kept by the instance: the seed is all zeros between calls, and
-        // the unknowns read are zeroed before the model writes them.
+        // Scratch stores kept by the instance from the first call on: the seed is all
+        // zeros between calls, and the unknowns read are zeroed before the model writes them.
+        if self.scratch.0.as_slice().is_empty() {
+            let n = def.info.variables.len();
+            self.scratch = (Values::zeros(n), Values::zeros(n));
+        }
         let (dv, derivative) = &mut self.scratch;
         for (&vr, &x) in known.iter().zip(seed) {
             dv.as_mut_slice()[vr as usize] += x;

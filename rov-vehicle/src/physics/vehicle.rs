@@ -468,6 +468,7 @@ impl VehicleModel {
 }
 
 /// `Some(v_c)` where the water moves; at v_c = 0 E9 is E2, and E2's operations are used.
+#[inline]
 fn flowing(v_c: &Vector3<f64>) -> Option<&Vector3<f64>> {
     (*v_c != Vector3::zeros()).then_some(v_c)
 }
