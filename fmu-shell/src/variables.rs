@@ -680,3 +680,65 @@ impl ModelInfo {
         self.variables.iter().position(|v| v.name == name).map(|i| i as u32)
     }
 }
+
+/// Discrete inputs and outputs of the types other than Real: an Integer, Boolean or
+/// Enumeration value that a master sets and reads as such (a feedthrough, a mode switch,
+/// a counter). They are checked and stored like every other variable; a model reads them
+/// with [`crate::Values::integer`], [`crate::Values::boolean`] and
+/// [`crate::Values::enumeration`].
+impl TableBuilder {
+    fn discrete_input(&mut self, name: &str, kind: Kind, start: f64, bounds: Bounds, what: &str) -> u32 {
+        self.push(Variable {
+            name: name.into(),
+            description: what.into(),
+            causality: Causality::Input,
+            variability: Variability::Discrete,
+            kind,
+            start: Some(start),
+            bounds,
+            dependencies: Vec::new(),
+            derivative_of: None,
+            nominal: None,
+        })
+    }
+
+    /// A discrete Integer input.
+    pub fn integer_input(&mut self, name: &str, start: i32, bounds: Bounds, what: &str) -> IntegerRef {
+        IntegerRef(self.discrete_input(name, Kind::Integer, start as f64, bounds, what))
+    }
+
+    /// A discrete Boolean input.
+    pub fn boolean_input(&mut self, name: &str, start: bool, what: &str) -> BooleanRef {
+        let start = if start { 1.0 } else { 0.0 };
+        BooleanRef(self.discrete_input(name, Kind::Boolean, start, ANY, what))
+    }
+
+    /// A discrete Enumeration input of the type and items of `enumeration`.
+    pub fn enumeration_input<E: Copy + PartialEq>(
+        &mut self,
+        name: &str,
+        enumeration: &'static Enumeration<E>,
+        start: E,
+        what: &str,
+    ) -> EnumRef<E> {
+        let kind = Kind::Enumeration(EnumerationType::of(enumeration));
+        EnumRef(self.discrete_input(name, kind, enumeration.code(start) as f64, ANY, what), enumeration)
+    }
+
+    /// A calculated discrete Integer output.
+    pub fn integer_output(&mut self, name: &str, what: &str) -> IntegerRef {
+        IntegerRef(self.calculated(name, what, Variability::Discrete, Kind::Integer))
+    }
+
+    /// A calculated discrete Enumeration output of the type and items of `enumeration`;
+    /// the model writes the item's code ([`Enumeration::code`]).
+    pub fn enumeration_output<E: Copy + PartialEq>(
+        &mut self,
+        name: &str,
+        enumeration: &'static Enumeration<E>,
+        what: &str,
+    ) -> EnumRef<E> {
+        let kind = Kind::Enumeration(EnumerationType::of(enumeration));
+        EnumRef(self.calculated(name, what, Variability::Discrete, kind), enumeration)
+    }
+}
