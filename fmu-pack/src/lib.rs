@@ -255,9 +255,31 @@ pub fn pack_all(
     Ok(packed)
 }
 
-/// The target folder of the workspace at `root`: `$CARGO_TARGET_DIR`, else `root/target`.
+/// The target folder of the cargo workspace that `root` is in: `$CARGO_TARGET_DIR`, else
+/// what `cargo metadata` says, else `root/target`.
 pub fn target_dir(root: &Path) -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root.join("target"))
+    if let Some(dir) = std::env::var_os("CARGO_TARGET_DIR") {
+        return PathBuf::from(dir);
+    }
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let metadata = Command::new(cargo)
+        .args(["metadata", "--format-version", "1", "--no-deps", "--offline"])
+        .current_dir(root)
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map(|o| String::from_utf8_lossy(&o.stdout).into_owned());
+    metadata.as_deref().and_then(json_string_field("target_directory")).unwrap_or_else(|| root.join("target"))
+}
+
+/// The value of `"field":"…"` in a JSON text, for a path without escapes.
+fn json_string_field(field: &str) -> impl Fn(&str) -> Option<PathBuf> + '_ {
+    move |json| {
+        let key = format!("\"{field}\":\"");
+        let start = json.find(&key)? + key.len();
+        let value = &json[start..start + json[start..].find('"')?];
+        (!value.contains('\\')).then(|| PathBuf::from(value))
+    }
 }
 
 /// `cargo build --release --lib -p <package>` in the workspace at `root`, for this machine;
