@@ -1,6 +1,6 @@
 //! VanDerPol: the Van der Pol oscillator, x0(0) = 2, x1(0) = 0,
 //!
-//!   ẋ0 = x1,   ẋ1 = μ·(1 − x0²)·x1 − x0
+//!   ẋ0 = x1,   ẋ1 = μ·((1 − x0²)·x1) − x0
 //!
 //! Model exchange gives the derivatives and their exact directional derivatives (the
 //! Jacobian ∂ẋ/∂x = [[0, 1], [−2μ·x0·x1 − 1, μ·(1 − x0²)]]). Co-simulation integrates with
@@ -32,7 +32,7 @@ pub struct VanDerPol {
 
 impl VanDerPol {
     fn rhs(&self, x: [f64; 2]) -> [f64; 2] {
-        [x[1], self.mu * (1.0 - x[0] * x[0]) * x[1] - x[0]]
+        [x[1], self.mu * ((1.0 - x[0] * x[0]) * x[1]) - x[0]]
     }
 }
 
