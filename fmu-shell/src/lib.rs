@@ -30,6 +30,11 @@ pub mod model_description3;
 pub mod serialization;
 pub mod variables;
 
+/// The README's model, compiled and run as a doctest: the README shows code that works.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
+
 pub use instance::{Call, FmiVersion, FmuType, Instance, Slave};
 pub use jacobian::{DerivativeIndex, Jacobian};
 pub use logger::Logger;
