@@ -64,9 +64,21 @@ pub fn atan2(y: f64, x: f64) -> f64 {
     libm::atan2(y, x)
 }
 
+/// Wraps an angle to (−π, π].
+pub fn wrap_to_pi(angle: f64) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    let wrapped = (angle + PI).rem_euclid(TAU) - PI;
+    if wrapped <= -PI {
+        wrapped + TAU
+    } else {
+        wrapped
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::PI;
 
     /// sin_cos is sin and cos to the bit, and the functions satisfy their identities to a
     /// few ulp over several periods.
@@ -87,5 +99,13 @@ mod tests {
         }
         assert_eq!(powf(2.0, -3.0), 0.125);
         assert_eq!(powf(9.0, 0.5), 3.0);
+    }
+
+    #[test]
+    fn wrap_covers_half_open_interval() {
+        assert_eq!(wrap_to_pi(PI), PI);
+        assert!((wrap_to_pi(-PI) - PI).abs() < 1e-15);
+        assert!((wrap_to_pi(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-15);
+        assert!((wrap_to_pi(0.1 + 4.0 * PI) - 0.1).abs() < 1e-12);
     }
 }

@@ -6,7 +6,7 @@
 
 use nalgebra::{Matrix3, SMatrix, Vector3, Vector6};
 
-use super::kinetics::smtrx;
+use super::algebra::{lower, smtrx, stack, upper};
 use super::scalar::Real;
 
 /// |cos θ| below this is treated as the gimbal-lock singularity of T(φ, θ).
@@ -225,35 +225,6 @@ impl Jacobian<f64> {
     }
 }
 
-/// The first three components of a 6-vector (ν₁, or the position part of η).
-#[inline(always)]
-pub fn upper<T: Real>(v: &Vector6<T>) -> Vector3<T> {
-    Vector3::new(v[0], v[1], v[2])
-}
-
-/// The last three components of a 6-vector (ν₂, or the attitude part of η).
-#[inline(always)]
-pub fn lower<T: Real>(v: &Vector6<T>) -> Vector3<T> {
-    Vector3::new(v[3], v[4], v[5])
-}
-
-/// [a; b] as a 6-vector.
-#[inline(always)]
-pub fn stack<T: Real>(a: Vector3<T>, b: Vector3<T>) -> Vector6<T> {
-    Vector6::new(a[0], a[1], a[2], b[0], b[1], b[2])
-}
-
-/// Wraps an angle to (−π, π].
-pub fn wrap_to_pi(angle: f64) -> f64 {
-    use std::f64::consts::{PI, TAU};
-    let wrapped = (angle + PI).rem_euclid(TAU) - PI;
-    if wrapped <= -PI {
-        wrapped + TAU
-    } else {
-        wrapped
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -297,14 +268,5 @@ mod tests {
         let jm = Jacobian::new(&(eta - eta_dot * dt)).unwrap().apply(&w);
         let fd = (jp - jm) / (2.0 * dt);
         assert!((j.derivative_apply(&nu, &w) - fd).norm() < 1e-8);
-    }
-
-    #[test]
-    fn wrap_covers_half_open_interval() {
-        use std::f64::consts::PI;
-        assert_eq!(wrap_to_pi(PI), PI);
-        assert!((wrap_to_pi(-PI) - PI).abs() < 1e-15);
-        assert!((wrap_to_pi(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-15);
-        assert!((wrap_to_pi(0.1 + 4.0 * PI) - 0.1).abs() < 1e-12);
     }
 }

@@ -5,14 +5,8 @@
 
 use nalgebra::{Matrix3, Matrix6, Matrix6x2, Vector3, Vector6};
 
-use super::kinematics::{lower, stack, upper};
+use super::algebra::{lower, smtrx, stack, upper};
 use super::scalar::Real;
-
-/// E3: skew-symmetric matrix S(a), S(a) b = a × b (MSS `Smtrx`).
-pub fn smtrx<T: Real>(a: &Vector3<T>) -> Matrix3<T> {
-    let zero = T::zero();
-    Matrix3::new(zero, -a[2], a[1], a[2], zero, -a[0], -a[1], a[0], zero)
-}
 
 /// E3: rigid-body mass matrix about the body origin,
 /// M_RB = [[m I₃, −m S(r_g)], [m S(r_g), I_o]], I_o = I_g − m S(r_g)².

@@ -25,8 +25,7 @@ use nalgebra::{ClosedAddAssign, ClosedMulAssign, ClosedSubAssign, Matrix3, SMatr
 pub use num_dual::Dual64;
 use num_traits::{One, Zero};
 
-use super::kinematics::wrap_to_pi;
-use crate::math;
+use crate::math::{self, wrap_to_pi};
 
 /// A real number as the equations use it: `f64`, or `Dual64` for a value with its
 /// directional derivative. Model parameters stay `f64`; they enter through the mixed

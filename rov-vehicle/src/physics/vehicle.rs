@@ -3,10 +3,11 @@
 
 use nalgebra::{ArrayStorage, Matrix3, Matrix6, Matrix6x3, SMatrix, SVector, Vector3, Vector6};
 
-use super::kinematics::{lower, stack, upper, Jacobian, PitchSingularity};
+use super::algebra::{lower, smtrx, stack, upper};
+use super::kinematics::{Jacobian, PitchSingularity};
 use super::kinetics::{
     coriolis_force, coriolis_jacobian, coriolis_jacobian_linear, damping_force, damping_jacobian, gvect,
-    gvect_attitude_jacobian, gvect_sin_cos, rigid_body_mass_matrix, smtrx, symmetrize,
+    gvect_attitude_jacobian, gvect_sin_cos, rigid_body_mass_matrix, symmetrize,
 };
 use super::scalar::{join, split, Real};
 
