@@ -354,6 +354,43 @@ pub extern "C" fn fmi3ExitConfigurationMode(instance: Instance) -> sys3::fmi3Sta
 // ---------------------------------------------------------------------------------------
 // Getting and setting variable values
 
+/// The shape of every typed getter: the value references and the master's array checked
+/// (either may be null with a count of 0), then the layout's typed read.
+///
+/// # Safety
+/// Each pointer must be null with a count of 0 or point at that many elements.
+unsafe fn get_values<T>(
+    instance: Instance,
+    function: &str,
+    (vrs, n_vrs): (*const Vr, usize),
+    (values, n_values): (*mut T, usize),
+    get: impl FnOnce(&Layout, &mut dyn Slave, &[Vr], &mut [T]) -> FmiResult,
+) -> sys3::fmi3Status {
+    with_instance(instance, function, |s, layout| {
+        let vrs = unsafe { slice(vrs, n_vrs, "valueReferences")? };
+        let out = unsafe { slice_mut(values, n_values, "values")? };
+        get(layout, s, vrs, out)
+    })
+}
+
+/// The shape of every typed setter, as [`get_values`].
+///
+/// # Safety
+/// As [`get_values`].
+unsafe fn set_values<T>(
+    instance: Instance,
+    function: &str,
+    (vrs, n_vrs): (*const Vr, usize),
+    (values, n_values): (*const T, usize),
+    set: impl FnOnce(&Layout, &mut dyn Slave, &[Vr], &[T]) -> FmiResult,
+) -> sys3::fmi3Status {
+    with_instance(instance, function, |s, layout| {
+        let vrs = unsafe { slice(vrs, n_vrs, "valueReferences")? };
+        let values = unsafe { slice(values, n_values, "values")? };
+        set(layout, s, vrs, values)
+    })
+}
+
 /// # Safety
 /// `value_references` must point at `n_value_references` elements, `values` at `n_values`
 /// (either may be null with a count of 0).
@@ -365,11 +402,15 @@ pub unsafe extern "C" fn fmi3GetFloat64(
     values: *mut sys3::fmi3Float64,
     n_values: usize,
 ) -> sys3::fmi3Status {
-    with_instance(instance, "fmi3GetFloat64", |s, layout| {
-        let vrs = unsafe { slice(value_references, n_value_references, "valueReferences")? };
-        let out = unsafe { slice_mut(values, n_values, "values")? };
-        layout.get_float64(s, vrs, out)
-    })
+    unsafe {
+        get_values(
+            instance,
+            "fmi3GetFloat64",
+            (value_references, n_value_references),
+            (values, n_values),
+            Layout::get_float64,
+        )
+    }
 }
 
 /// # Safety
@@ -382,11 +423,15 @@ pub unsafe extern "C" fn fmi3SetFloat64(
     values: *const sys3::fmi3Float64,
     n_values: usize,
 ) -> sys3::fmi3Status {
-    with_instance(instance, "fmi3SetFloat64", |s, layout| {
-        let vrs = unsafe { slice(value_references, n_value_references, "valueReferences")? };
-        let values = unsafe { slice(values, n_values, "values")? };
-        layout.set_float64(s, vrs, values)
-    })
+    unsafe {
+        set_values(
+            instance,
+            "fmi3SetFloat64",
+            (value_references, n_value_references),
+            (values, n_values),
+            Layout::set_float64,
+        )
+    }
 }
 
 /// # Safety
@@ -399,11 +444,15 @@ pub unsafe extern "C" fn fmi3GetInt32(
     values: *mut sys3::fmi3Int32,
     n_values: usize,
 ) -> sys3::fmi3Status {
-    with_instance(instance, "fmi3GetInt32", |s, layout| {
-        let vrs = unsafe { slice(value_references, n_value_references, "valueReferences")? };
-        let out = unsafe { slice_mut(values, n_values, "values")? };
-        layout.get_int32(s, vrs, out)
-    })
+    unsafe {
+        get_values(
+            instance,
+            "fmi3GetInt32",
+            (value_references, n_value_references),
+            (values, n_values),
+            Layout::get_int32,
+        )
+    }
 }
 
 /// # Safety
@@ -416,11 +465,15 @@ pub unsafe extern "C" fn fmi3SetInt32(
     values: *const sys3::fmi3Int32,
     n_values: usize,
 ) -> sys3::fmi3Status {
-    with_instance(instance, "fmi3SetInt32", |s, layout| {
-        let vrs = unsafe { slice(value_references, n_value_references, "valueReferences")? };
-        let values = unsafe { slice(values, n_values, "values")? };
-        layout.set_int32(s, vrs, values)
-    })
+    unsafe {
+        set_values(
+            instance,
+            "fmi3SetInt32",
+            (value_references, n_value_references),
+            (values, n_values),
+            Layout::set_int32,
+        )
+    }
 }
 
 /// # Safety
@@ -817,6 +870,32 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
     })
 }
 
+/// The shape of the model-exchange functions that take one array of numbers in.
+///
+/// # Safety
+/// The pointer must be null with a count of 0 (or refused) or point at that many values.
+unsafe fn with_states_in(
+    instance: Instance,
+    function: &str,
+    (values, n, what): (*const f64, usize, &str),
+    f: impl FnOnce(&mut dyn Slave, &[f64]) -> FmiResult,
+) -> sys3::fmi3Status {
+    with_instance(instance, function, |s, _| f(s, unsafe { slice(values, n, what)? }))
+}
+
+/// The shape of the model-exchange functions that fill one array of numbers.
+///
+/// # Safety
+/// As [`with_states_in`], for writable memory.
+unsafe fn with_states_out(
+    instance: Instance,
+    function: &str,
+    (values, n, what): (*mut f64, usize, &str),
+    f: impl FnOnce(&mut dyn Slave, &mut [f64]) -> FmiResult,
+) -> sys3::fmi3Status {
+    with_instance(instance, function, |s, _| f(s, unsafe { slice_mut(values, n, what)? }))
+}
+
 #[no_mangle]
 pub extern "C" fn fmi3SetTime(instance: Instance, time: sys3::fmi3Float64) -> sys3::fmi3Status {
     with_instance(instance, "fmi3SetTime", |s, _| s.set_time(time))
@@ -830,9 +909,11 @@ pub unsafe extern "C" fn fmi3SetContinuousStates(
     x: *const sys3::fmi3Float64,
     nx: usize,
 ) -> sys3::fmi3Status {
-    with_instance(instance, "fmi3SetContinuousStates", |s, _| {
-        s.set_continuous_states(unsafe { slice(x, nx, "continuousStates")? })
-    })
+    unsafe {
+        with_states_in(instance, "fmi3SetContinuousStates", (x, nx, "continuousStates"), |s, a| {
+            s.set_continuous_states(a)
+        })
+    }
 }
 
 /// # Safety
@@ -843,9 +924,14 @@ pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
     derivatives: *mut sys3::fmi3Float64,
     nx: usize,
 ) -> sys3::fmi3Status {
-    with_instance(instance, "fmi3GetContinuousStateDerivatives", |s, _| {
-        s.get_derivatives(unsafe { slice_mut(derivatives, nx, "derivatives")? })
-    })
+    unsafe {
+        with_states_out(
+            instance,
+            "fmi3GetContinuousStateDerivatives",
+            (derivatives, nx, "derivatives"),
+            |s, a| s.get_derivatives(a),
+        )
+    }
 }
 
 /// # Safety
@@ -856,9 +942,11 @@ pub unsafe extern "C" fn fmi3GetEventIndicators(
     indicators: *mut sys3::fmi3Float64,
     ni: usize,
 ) -> sys3::fmi3Status {
-    with_instance(instance, "fmi3GetEventIndicators", |s, _| {
-        s.get_event_indicators(unsafe { slice_mut(indicators, ni, "eventIndicators")? })
-    })
+    unsafe {
+        with_states_out(instance, "fmi3GetEventIndicators", (indicators, ni, "eventIndicators"), |s, a| {
+            s.get_event_indicators(a)
+        })
+    }
 }
 
 /// # Safety
@@ -869,9 +957,11 @@ pub unsafe extern "C" fn fmi3GetContinuousStates(
     x: *mut sys3::fmi3Float64,
     nx: usize,
 ) -> sys3::fmi3Status {
-    with_instance(instance, "fmi3GetContinuousStates", |s, _| {
-        s.get_continuous_states(unsafe { slice_mut(x, nx, "continuousStates")? })
-    })
+    unsafe {
+        with_states_out(instance, "fmi3GetContinuousStates", (x, nx, "continuousStates"), |s, a| {
+            s.get_continuous_states(a)
+        })
+    }
 }
 
 /// # Safety
@@ -882,9 +972,11 @@ pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
     nominals: *mut sys3::fmi3Float64,
     nx: usize,
 ) -> sys3::fmi3Status {
-    with_instance(instance, "fmi3GetNominalsOfContinuousStates", |s, _| {
-        s.get_nominals_of_continuous_states(unsafe { slice_mut(nominals, nx, "nominals")? })
-    })
+    unsafe {
+        with_states_out(instance, "fmi3GetNominalsOfContinuousStates", (nominals, nx, "nominals"), |s, a| {
+            s.get_nominals_of_continuous_states(a)
+        })
+    }
 }
 
 /// # Safety
