@@ -172,10 +172,12 @@ impl Model for Thrusters {
         Ok(())
     }
 
-    /// z = the allocated commands' distance to the nearest limit: `saturated` changes
-    /// where z crosses 0, and a model-exchange master holds it between those events.
+    /// z = the allocated commands' distance to the nearest limit, shifted by half the
+    /// slack away from the value `saturated` holds: it crosses 0 where `saturated` must
+    /// change, and a model-exchange master holds `saturated` between those events.
     fn event_indicators(&self, p: &Ports, values: &Values, _time: f64, z: &mut [f64]) -> Result<(), String> {
-        z[0] = self.allocator.saturation_margin(&self.allocate(&values.vec6(p.tau_cmd)).thrust);
+        let command = self.allocate(&values.vec6(p.tau_cmd));
+        z[0] = self.allocator.saturation_indicator(&command.thrust, values.boolean(p.saturated));
         Ok(())
     }
 

@@ -156,6 +156,21 @@ impl Allocator {
         })
     }
 
+    /// The event indicator of [`Allocator::saturated`] for a solver that holds the flag
+    /// between events: the margin shifted by half the slack towards the flag's other value,
+    /// so that it crosses zero where the flag must change and, evaluated at that crossing,
+    /// the margin gives the new flag without doubt (≤ 0 entering, > 0 leaving). The margin
+    /// is never below −slack (the commands stop at the limits), so both zeros are reached.
+    pub fn saturation_indicator(&self, thrust: &Thrusts, saturated_now: bool) -> f64 {
+        let shift = 0.5 * self.slack();
+        let margin = self.saturation_margin(thrust);
+        if saturated_now {
+            margin - shift
+        } else {
+            margin + shift
+        }
+    }
+
     fn slack(&self) -> f64 {
         self.tolerance.max(1e-12 * (self.limits.max - self.limits.min))
     }
