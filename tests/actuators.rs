@@ -264,3 +264,34 @@ fn gauss_markov_is_reproducible_and_clamped() {
         assert!((0.2..=0.6).contains(&c.speed), "{}", c.speed);
     }
 }
+
+/// Where the saturation indicator for a held flag crosses zero, the flag decided there is
+/// the other one, on both sides of the crossing as closely as a solver can bracket it: an
+/// event never leaves the flag as it was (docs/actuators.md, Outputs).
+#[test]
+fn the_saturation_indicator_crosses_where_the_flag_changes_without_doubt() {
+    let allocator = heavy();
+    let command = |heave: f64| allocator.allocate(&Vector6::new(0.0, 0.0, heave, 0.0, 0.0, 0.0)).thrust;
+    for held in [false, true] {
+        let z = |heave: f64| allocator.saturation_indicator(&command(heave), held);
+        // Leaving saturation as the heave falls, entering it as it rises: z changes sign
+        // between 0 N and 400 N either way; bisect down to adjacent floats.
+        let (mut lo, mut hi) = (0.0_f64, 400.0_f64);
+        assert!(z(lo) > 0.0 && z(hi) < 0.0, "held {held}: z({lo}) = {}, z({hi}) = {}", z(lo), z(hi));
+        while f64::from_bits(lo.to_bits() + 1) < hi {
+            let mid = 0.5 * (lo + hi);
+            if z(mid) > 0.0 {
+                lo = mid
+            } else {
+                hi = mid
+            }
+        }
+        for heave in [lo, hi] {
+            assert_eq!(
+                allocator.saturated(&command(heave)),
+                !held,
+                "held {held}: at {heave} N, where the indicator crosses, the flag must change"
+            );
+        }
+    }
+}
