@@ -77,10 +77,15 @@ fn main() {
     );
     println!("|---|---|---|---|---|");
     let me = std::env::current_exe().expect("this bench's path");
+    // Built (or given) once here; each measuring process loads that same library.
+    let library = common::library_under_test();
     for entry in CATALOGUE.entries() {
         let name = (entry.info)().model_name;
-        let out =
-            Command::new(&me).args(["--one", name, &n.to_string()]).output().expect("run the bench again");
+        let out = Command::new(&me)
+            .args(["--one", name, &n.to_string()])
+            .env("ROV_FMU_LIBRARY", &library)
+            .output()
+            .expect("run the bench again");
         assert!(out.status.success(), "{name}: {}", String::from_utf8_lossy(&out.stderr));
         print!("{}", String::from_utf8_lossy(&out.stdout));
     }

@@ -5,7 +5,7 @@
 //!
 //!     cargo bench -p rov-experiment --bench master
 //!
-//! Prints a table of this run and the README's benchmark rows that it measures, which it
+//! Prints a table of this run and the rows of docs/benchmarks.md that it measures, which it
 //! also writes to target/bench-master.md.
 
 use std::fmt::Write as _;
@@ -100,8 +100,8 @@ fn main() {
         measured[0].steps
     );
 
-    // The README's rows for what this bench measures (one run; the README gives the range
-    // over several).
+    // The rows of docs/benchmarks.md that this bench measures (one run; the page gives the
+    // range over several).
     let per_step = |seconds: f64, m: &Measured| seconds / m.steps * 1e6;
     let range = |f: &dyn Fn(&Measured) -> f64, digits: usize| -> String {
         let values: Vec<f64> = measured.iter().map(f).collect();
@@ -133,7 +133,7 @@ fn main() {
         .unwrap();
     }
     println!();
-    println!("README rows of this run:");
+    println!("docs/benchmarks.md rows of this run:");
     print!("{rows}");
     let path = root.join("target/bench-master.md");
     std::fs::write(&path, &rows).expect("write target/bench-master.md");

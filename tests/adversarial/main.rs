@@ -104,7 +104,7 @@ fn adversarial_call_sequence() {
             n.usable += 1;
         }
     }
-    quoted_in_readme(format!(
+    quoted_in_docs(format!(
         "adversarial call sequence: {} calls ({} FMUs in {states} reachable states x {} functions): \
          {} allowed and fmi2OK, {} refused {:?}, {} of them logged; next valid call working after {}; \
          {} distinct refusals (function, state)",
@@ -151,7 +151,7 @@ fn run_bad_calls(section: &str, bad: &[bad_calls::Bad]) {
     }
     let planned: usize =
         reached(&subjects).map(|(_, phase)| bad.iter().filter(|b| b.phases.contains(&phase)).count()).sum();
-    quoted_in_readme(format!(
+    quoted_in_docs(format!(
         "adversarial {section}: {} calls ({} kinds on {} FMUs, in each reachable state where the function \
          is allowed; {} not made where the FMU has no variable of the kind): {} refused {:?}, {} of them \
          logged; next valid call working after {}",
@@ -222,7 +222,7 @@ fn adversarial_no_instance() {
     let after =
         Raw::of(subjects[0].info, &fresh_name("after-freed", subjects[0].info.model_name)).initialize();
     assert_eq!(after.step(0.0, 0.01), OK);
-    quoted_in_readme(format!(
+    quoted_in_docs(format!(
         "adversarial no instance: {} calls ({} functions x {} handles: null, freed, garbage): {} refused \
          {:?}, none logged (no instance, no logger); {ignored_frees} fmi2FreeInstance on them ignored",
         n.calls,
@@ -257,7 +257,7 @@ fn adversarial_bad_instantiations() {
             }
         }
     }
-    quoted_in_readme(format!(
+    quoted_in_docs(format!(
         "adversarial bad instantiations: {} fmi2Instantiate calls ({} kinds x {} FMUs): {} NULL returns, \
          {} of them logged, {without_logger} without callback functions (no logger to tell)",
         n.calls,
@@ -296,7 +296,7 @@ fn adversarial_reinstantiation() {
         }
     }
     let cycles = CYCLES * subjects.len();
-    quoted_in_readme(format!(
+    quoted_in_docs(format!(
         "adversarial reinstantiation: {cycles} instantiate/initialize/step/free cycles ({CYCLES} x {} FMUs), \
          {calls} calls: {instances} instances, {ok} fmi2OK, {frees} fmi2FreeInstance",
         subjects.len(),
@@ -376,13 +376,16 @@ fn bad_instantiation(lib: &sys::Fmi2Binding, info: &ModelInfo) -> Vec<(&'static 
     refused
 }
 
-/// Prints a count line and checks that README.md quotes it as printed, so the README's
-/// figures are the ones this battery measures.
-fn quoted_in_readme(line: String) {
+/// Prints a count line and checks that docs/robustness.md quotes it as printed, so the
+/// figures there are the ones this battery measures.
+fn quoted_in_docs(line: String) {
     println!("{line}");
-    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let page = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/robustness.md")).unwrap();
     let folded = |text: &str| text.split_whitespace().collect::<Vec<_>>().join(" ");
-    assert!(folded(&readme).contains(&folded(&line)), "README.md does not quote the count line:\n{line}");
+    assert!(
+        folded(&page).contains(&folded(&line)),
+        "docs/robustness.md does not quote the count line:\n{line}"
+    );
 }
 
 /// Whether the model description declares providesDirectionalDerivative="true".

@@ -390,7 +390,7 @@ fn adversarial_me_call_sequence() {
             }
         }
     }
-    super::quoted_in_readme(format!(
+    super::quoted_in_docs(format!(
         "adversarial ME call sequence: {} calls ({} FMUs as model exchange in {} states x {} functions): \
          {} allowed and fmi2OK, {} refused {:?}, \
          {} of them logged; next valid call working after {}; {} distinct refusals (function, state); \
@@ -763,7 +763,7 @@ fn adversarial_me_bad_arguments() {
             }
         }
     }
-    super::quoted_in_readme(format!(
+    super::quoted_in_docs(format!(
         "adversarial ME bad arguments: {} calls ({} kinds on {} FMUs as model exchange, in each state where \
          the function is allowed; {} not made where the FMU has no state or event indicator for them): {} \
          refused {:?}, {} of them logged; next valid call working after {}; {disagreed} disagreeing with \

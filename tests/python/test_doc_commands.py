@@ -30,8 +30,8 @@ TIMEOUT = 600
 NOT_RUN = {
     ("README.md", "./scripts/reproduce.sh"):
         "the set-up commands: CI runs both (.ci/run), and ./scripts/test.sh runs this test",
-    ("README.md", "./scripts/run.sh cargo test --release --test adversarial -- --nocapture"):
-        "./scripts/test.sh runs this very command, which checks the counts the README quotes",
+    ("docs/robustness.md", "./scripts/run.sh cargo test --release --test adversarial -- --nocapture"):
+        "./scripts/test.sh runs this very command, which checks the counts this page quotes",
     ("docs/robustness.md", "./scripts/run.sh cargo test --release --test fmi3_battery -- --nocapture"):
         "./scripts/test.sh runs this very command",
     ("docs/robustness.md", "./scripts/fuzz.sh 60"):
