@@ -391,93 +391,48 @@ unsafe fn set_values<T>(
     })
 }
 
-/// # Safety
-/// `value_references` must point at `n_value_references` elements, `values` at `n_values`
-/// (either may be null with a count of 0).
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetFloat64(
-    instance: Instance,
-    value_references: *const Vr,
-    n_value_references: usize,
-    values: *mut sys3::fmi3Float64,
-    n_values: usize,
-) -> sys3::fmi3Status {
-    unsafe {
-        get_values(
-            instance,
-            "fmi3GetFloat64",
-            (value_references, n_value_references),
-            (values, n_values),
-            Layout::get_float64,
-        )
-    }
+/// The typed getters and setters of the types these FMUs have variables of, each of the
+/// shape of [`get_values`] / [`set_values`].
+macro_rules! typed_access {
+    ($($get:ident, $set:ident, $t:ty, $read:ident, $write:ident;)*) => {$(
+        /// # Safety
+        /// `value_references` must point at `n_value_references` elements, `values` at
+        /// `n_values` (either may be null with a count of 0).
+        #[no_mangle]
+        pub unsafe extern "C" fn $get(
+            instance: Instance,
+            value_references: *const Vr,
+            n_value_references: usize,
+            values: *mut $t,
+            n_values: usize,
+        ) -> sys3::fmi3Status {
+            let (vrs, out) = ((value_references, n_value_references), (values, n_values));
+            unsafe { get_values(instance, stringify!($get), vrs, out, Layout::$read) }
+        }
+
+        /// # Safety
+        /// As the getter.
+        #[no_mangle]
+        pub unsafe extern "C" fn $set(
+            instance: Instance,
+            value_references: *const Vr,
+            n_value_references: usize,
+            values: *const $t,
+            n_values: usize,
+        ) -> sys3::fmi3Status {
+            let (vrs, values) = ((value_references, n_value_references), (values, n_values));
+            unsafe { set_values(instance, stringify!($set), vrs, values, Layout::$write) }
+        }
+    )*};
+}
+
+typed_access! {
+    fmi3GetFloat64, fmi3SetFloat64, sys3::fmi3Float64, get_float64, set_float64;
+    fmi3GetInt32, fmi3SetInt32, sys3::fmi3Int32, get_int32, set_int32;
 }
 
 /// # Safety
-/// As [`fmi3GetFloat64`].
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetFloat64(
-    instance: Instance,
-    value_references: *const Vr,
-    n_value_references: usize,
-    values: *const sys3::fmi3Float64,
-    n_values: usize,
-) -> sys3::fmi3Status {
-    unsafe {
-        set_values(
-            instance,
-            "fmi3SetFloat64",
-            (value_references, n_value_references),
-            (values, n_values),
-            Layout::set_float64,
-        )
-    }
-}
-
-/// # Safety
-/// As [`fmi3GetFloat64`].
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetInt32(
-    instance: Instance,
-    value_references: *const Vr,
-    n_value_references: usize,
-    values: *mut sys3::fmi3Int32,
-    n_values: usize,
-) -> sys3::fmi3Status {
-    unsafe {
-        get_values(
-            instance,
-            "fmi3GetInt32",
-            (value_references, n_value_references),
-            (values, n_values),
-            Layout::get_int32,
-        )
-    }
-}
-
-/// # Safety
-/// As [`fmi3GetFloat64`].
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetInt32(
-    instance: Instance,
-    value_references: *const Vr,
-    n_value_references: usize,
-    values: *const sys3::fmi3Int32,
-    n_values: usize,
-) -> sys3::fmi3Status {
-    unsafe {
-        set_values(
-            instance,
-            "fmi3SetInt32",
-            (value_references, n_value_references),
-            (values, n_values),
-            Layout::set_int32,
-        )
-    }
-}
-
-/// # Safety
-/// As [`fmi3GetFloat64`].
+/// As `fmi3GetFloat64`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetBoolean(
     instance: Instance,
@@ -501,7 +456,7 @@ pub unsafe extern "C" fn fmi3GetBoolean(
 }
 
 /// # Safety
-/// As [`fmi3GetFloat64`].
+/// As `fmi3GetFloat64`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetBoolean(
     instance: Instance,
@@ -901,82 +856,25 @@ pub extern "C" fn fmi3SetTime(instance: Instance, time: sys3::fmi3Float64) -> sy
     with_instance(instance, "fmi3SetTime", |s, _| s.set_time(time))
 }
 
-/// # Safety
-/// `x` must point at `nx` values (null is refused).
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetContinuousStates(
-    instance: Instance,
-    x: *const sys3::fmi3Float64,
-    nx: usize,
-) -> sys3::fmi3Status {
-    unsafe {
-        with_states_in(instance, "fmi3SetContinuousStates", (x, nx, "continuousStates"), |s, a| {
-            s.set_continuous_states(a)
-        })
-    }
+/// The model-exchange functions that take or fill one array of numbers, of the shape of
+/// [`with_states_in`] / [`with_states_out`].
+macro_rules! state_arrays {
+    ($($name:ident($helper:ident, $ptr:ty, $what:literal) => $method:ident;)*) => {$(
+        /// # Safety
+        /// `values` must point at `n` values (null is refused).
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(instance: Instance, values: $ptr, n: usize) -> sys3::fmi3Status {
+            unsafe { $helper(instance, stringify!($name), (values, n, $what), |s, a| s.$method(a)) }
+        }
+    )*};
 }
 
-/// # Safety
-/// `derivatives` must point at `nx` values (null is refused).
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
-    instance: Instance,
-    derivatives: *mut sys3::fmi3Float64,
-    nx: usize,
-) -> sys3::fmi3Status {
-    unsafe {
-        with_states_out(
-            instance,
-            "fmi3GetContinuousStateDerivatives",
-            (derivatives, nx, "derivatives"),
-            |s, a| s.get_derivatives(a),
-        )
-    }
-}
-
-/// # Safety
-/// `indicators` must point at `ni` values (null is refused).
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetEventIndicators(
-    instance: Instance,
-    indicators: *mut sys3::fmi3Float64,
-    ni: usize,
-) -> sys3::fmi3Status {
-    unsafe {
-        with_states_out(instance, "fmi3GetEventIndicators", (indicators, ni, "eventIndicators"), |s, a| {
-            s.get_event_indicators(a)
-        })
-    }
-}
-
-/// # Safety
-/// `x` must point at `nx` values (null is refused).
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetContinuousStates(
-    instance: Instance,
-    x: *mut sys3::fmi3Float64,
-    nx: usize,
-) -> sys3::fmi3Status {
-    unsafe {
-        with_states_out(instance, "fmi3GetContinuousStates", (x, nx, "continuousStates"), |s, a| {
-            s.get_continuous_states(a)
-        })
-    }
-}
-
-/// # Safety
-/// `nominals` must point at `nx` values (null is refused).
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
-    instance: Instance,
-    nominals: *mut sys3::fmi3Float64,
-    nx: usize,
-) -> sys3::fmi3Status {
-    unsafe {
-        with_states_out(instance, "fmi3GetNominalsOfContinuousStates", (nominals, nx, "nominals"), |s, a| {
-            s.get_nominals_of_continuous_states(a)
-        })
-    }
+state_arrays! {
+    fmi3SetContinuousStates(with_states_in, *const sys3::fmi3Float64, "continuousStates") => set_continuous_states;
+    fmi3GetContinuousStateDerivatives(with_states_out, *mut sys3::fmi3Float64, "derivatives") => get_derivatives;
+    fmi3GetEventIndicators(with_states_out, *mut sys3::fmi3Float64, "eventIndicators") => get_event_indicators;
+    fmi3GetContinuousStates(with_states_out, *mut sys3::fmi3Float64, "continuousStates") => get_continuous_states;
+    fmi3GetNominalsOfContinuousStates(with_states_out, *mut sys3::fmi3Float64, "nominals") => get_nominals_of_continuous_states;
 }
 
 /// # Safety
