@@ -131,7 +131,7 @@ def test_experiment_on_another_platform_gives_this_machines_results_bit_for_bit(
     native_master = ROOT / "target" / "release" / "rov-experiment"
     scenario_file = ROOT / "experiment" / "scenarios" / f"{scenario_name}.json"
     keys = run_keys(native_master, scenario_file)
-    assert len(keys) == {"paper": 7, "realistic": 6}[scenario_name]
+    assert len(keys) == {"paper": 7, "realistic": 10}[scenario_name]
     runs = QEMU_PAPER_RUNS if platform == "aarch64-linux" and scenario_name == "paper" else [(k, []) for k in keys]
     for key, options in runs:
         results, csvs = [], []
