@@ -5,6 +5,7 @@ jump) is null in the master's JSON and reads "no data" in the tables and claims,
 
 import sys
 
+import numpy as np
 import pytest
 
 from conftest import ROOT
@@ -85,3 +86,26 @@ def test_a_time_that_never_settles_is_never_and_no_sample_is_no_data():
     assert report.fmt_axes([0.0, 0.001, 0.5]) == "0 / 0.001 / 0.5"
     assert realistic_report.fmt("never") == "not within tolerance"
     assert realistic_report.fmt(None) == "no data"
+
+
+def test_the_roll_drive_numbers_find_a_thrust_line_and_the_time_at_a_limit():
+    """realistic_report's "What drives fig. 9" on a made-up log: thrust at 0.5 Hz (10 N) and
+    0.2 Hz (3 N) about 5 N, one thruster held at its reverse limit for a quarter of the
+    window, and a roll turning 0.1 turns/s."""
+    t = np.round(np.arange(0.0, 200.0 + 1e-9, 0.1), 10)
+    thrust = 5 + 10 * np.sin(np.pi * t) + 3 * np.sin(0.4 * np.pi * t)
+    columns = {"time": t, "phi": 0.2 * np.pi * t}
+    for i in range(1, 9):
+        columns[f"F{i}"] = thrust.copy()
+    steady = t > 60
+    held = steady & (t <= 60 + 140 / 4)
+    columns["F7"] = np.where(held, -39.9, thrust)
+    data = np.rec.fromarrays(list(columns.values()), names=list(columns))
+    run = {"definitions": {"steady": [[60.0, None]]}}
+    m = realistic_report.roll_drive_numbers(run, data, (-39.9, 51.5), 0.5)
+    assert m["dominant_hz"] == pytest.approx(0.5, abs=m["resolution"])
+    # Three thrusters at 10 N, the held one at about three quarters of that.
+    assert 8.5 < m["amplitude_at_wave"] < 10.5
+    assert m["at_limit"] == pytest.approx(0.25, abs=0.01)
+    assert m["roll_turns_per_s"] == pytest.approx(0.1, rel=1e-3)
+    assert m["roll_peak_deg"] == pytest.approx(180, abs=20)
