@@ -394,6 +394,16 @@ pub struct Row {
     pub current: Option<[f64; 3]>,
     /// Flying on estimates: the filter's η̂, ν̂ and its covariance diagonal.
     pub estimate: Option<EstimateRow>,
+    /// With a tether: its pull on the vehicle and its tension at the top.
+    pub tether: Option<TetherRow>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct TetherRow {
+    /// The force and moment on the vehicle in {b} (the plant's `tau_ext`).
+    pub tau_ext: [f64; 6],
+    /// The tension of the top segment (N).
+    pub top_tension: f64,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -419,9 +429,9 @@ pub const THRUSTERS: usize = 8;
 impl Row {
     pub const HEADER: &'static str = "time,x,y,z,phi,theta,psi,u,v,w,p,q,r,x_d,y_d,z_d,phi_d,theta_d,psi_d,X,Y,Z,K,M,N,X_d,Y_d,Z_d,K_d,M_d,N_d,s1,s2,s3,s4,s5,s6,V";
 
-    /// [`Self::HEADER`] and the thruster, current and estimate columns a scenario with
-    /// them adds.
-    pub fn header(thrusters: bool, current: bool, navigation: bool) -> String {
+    /// [`Self::HEADER`] and the thruster, current, estimate and tether columns a scenario
+    /// with them adds.
+    pub fn header(thrusters: bool, current: bool, navigation: bool, tether: bool) -> String {
         let mut header = Self::HEADER.to_string();
         if thrusters {
             header.push_str(",X_t,Y_t,Z_t,K_t,M_t,N_t");
@@ -441,6 +451,9 @@ impl Row {
                 header.push_str(&format!(",P{i}"));
             }
         }
+        if tether {
+            header.push_str(",X_ext,Y_ext,Z_ext,K_ext,M_ext,N_ext,top_tension");
+        }
         header
     }
 
@@ -459,6 +472,9 @@ impl Row {
         }
         if let Some(e) = &self.estimate {
             fields.extend(e.eta_hat.iter().chain(&e.nu_hat).chain(&e.p_diag).map(|v| format!("{v:?}")));
+        }
+        if let Some(t) = &self.tether {
+            fields.extend(t.tau_ext.iter().chain([&t.top_tension]).map(|v| format!("{v:?}")));
         }
         fields.join(",")
     }
@@ -505,7 +521,8 @@ pub struct RunResult {
 }
 
 /// The FMUs of the experiment, wired as docs/experiment.md describes: the five of the
-/// paper, and the Thrusters and Current where the scenario has them.
+/// paper, and the Thrusters, Current, Sensors with Navigation and Tether where the run has
+/// them.
 pub struct System {
     plant: Fmu,
     controller: Fmu,
@@ -514,7 +531,19 @@ pub struct System {
     thrusters: Option<Fmu>,
     current: Option<Fmu>,
     navigation: Option<NavigationLoop>,
+    tether: Option<TetherLoop>,
     refs: Refs,
+}
+
+/// The tether between a top point and the vehicle: it takes the plant's η, ν (and the
+/// current's v_c) and pulls on the plant through its `tau_ext`.
+struct TetherLoop {
+    fmu: Fmu,
+    /// η, ν, then v_c when the run has a current.
+    inputs: Vec<u32>,
+    /// tau_ext[1..6] then top_tension.
+    outputs: Vec<u32>,
+    plant_tau_ext: Vec<u32>,
 }
 
 /// The sensors measuring the plant and the filter fusing what they measure, between the
@@ -589,6 +618,18 @@ impl System {
                 })
             }
         };
+        let tether = match &scenario.tether {
+            None => None,
+            Some(setup) => {
+                let fmu = Fmu::load(fmu_dir, &setup.fmu, "tether")?;
+                let mut inputs = cat(&fmu, &["eta", "nu"])?;
+                if current.is_some() {
+                    inputs.extend(fmu.vrs("v_c", 3)?);
+                }
+                let outputs = [fmu.vrs6("tau_ext")?, vec![fmu.vr("top_tension")?]].concat();
+                Some(TetherLoop { inputs, outputs, plant_tau_ext: plant.vrs6("tau_ext")?, fmu })
+            }
+        };
         let mut inputs = vec!["eta", "nu", "eta_d", "eta_d_dot", "eta_d_ddot"];
         if scenario.controller == Controller::Lsm {
             inputs.push("tau_d_hat");
@@ -615,7 +656,7 @@ impl System {
             current: current.as_ref().map(|c| c.vrs("v_c", 3)).transpose()?.unwrap_or_default(),
             plant_current: if current.is_some() { plant.vrs("v_c", 3)? } else { Vec::new() },
         };
-        Ok(Self { plant, controller, trajectory, disturbance, thrusters, current, navigation, refs })
+        Ok(Self { plant, controller, trajectory, disturbance, thrusters, current, navigation, tether, refs })
     }
 
     /// Runs the scenario from t = 0 (Gauss–Seidel: sources and plant outputs at t_k, then
@@ -641,8 +682,18 @@ impl System {
             nav.sensors.initialize(&setup.sensors.parameters.0, 0.0, stop)?;
             nav.filter.initialize(&setup.filter.parameters.0, 0.0, stop)?;
         }
-
         let mut state = [0.0; 12];
+        if let (Some(tether), Some(setup)) = (&mut self.tether, &scenario.tether) {
+            // The tether's initial shape hangs from the top to where the vehicle starts:
+            // its η and ν inputs are the plant's at initialization.
+            self.plant.get_real(&self.refs.plant_state, &mut state).map_err(|e| format!("plant: {e}"))?;
+            let mut setup = setup.parameters.0.clone();
+            for (port, values) in [("eta", &state[..6]), ("nu", &state[6..])] {
+                setup.extend(values.iter().enumerate().map(|(i, v)| (format!("{port}[{}]", i + 1), *v)));
+            }
+            tether.fmu.initialize(&setup, 0.0, stop).map_err(|e| format!("tether: {e}"))?;
+        }
+
         let mut reference = [0.0; 18];
         let mut tau_d = [0.0; 6];
         let mut controller_inputs = vec![0.0; self.refs.controller_inputs.len()];
@@ -657,6 +708,8 @@ impl System {
         let mut nu_dot = [0.0; 6];
         let mut sensor_inputs = [0.0; 18];
         let mut estimate = [0.0; 12 + FILTER_STATES];
+        let mut tether_inputs = [0.0; 15];
+        let mut tether_outputs = [0.0; 7];
         let mut estimation =
             self.navigation.as_ref().map(|_| EstimationAccumulator::new(scenario.metrics.rms_from));
         let mut calls = 0u64;
@@ -728,6 +781,19 @@ impl System {
                 self.plant.set_real(&self.refs.plant_current, &v_c).map_err(|e| fail("plant current", e))?;
                 calls += 2;
             }
+            // The tether at the true state of t_k (and the current of t_k) pulls on the
+            // plant over the step.
+            if let Some(tether) = &mut self.tether {
+                tether_inputs[..12].copy_from_slice(&state);
+                tether_inputs[12..].copy_from_slice(&v_c);
+                let inputs = &tether_inputs[..tether.inputs.len()];
+                tether.fmu.set_real(&tether.inputs, inputs).map_err(|e| fail("tether inputs", e))?;
+                tether.fmu.get_real(&tether.outputs, &mut tether_outputs).map_err(|e| fail("tether", e))?;
+                self.plant
+                    .set_real(&tether.plant_tau_ext, &tether_outputs[..6])
+                    .map_err(|e| fail("plant tau_ext", e))?;
+                calls += 3;
+            }
             calls += 3;
             metrics.add(t, &state, &reference, &tau);
             let (eta_hat, nu_hat): ([f64; 6], [f64; 6]) =
@@ -761,6 +827,10 @@ impl System {
                         nu_hat,
                         p_diag: estimate[12..].try_into().expect("the covariance diagonal"),
                     }),
+                    tether: self.tether.is_some().then(|| TetherRow {
+                        tau_ext: six(&tether_outputs[..6]),
+                        top_tension: tether_outputs[6],
+                    }),
                 });
             }
             if k == steps {
@@ -784,6 +854,7 @@ impl System {
                 ("disturbance", Some(&mut self.disturbance)),
                 ("thrusters", self.thrusters.as_mut()),
                 ("current", self.current.as_mut()),
+                ("tether", self.tether.as_mut().map(|t| &mut t.fmu)),
             ];
             let (sensors, filter) = match self.navigation.as_mut() {
                 Some(n) => (Some(&mut n.sensors), Some(&mut n.filter)),

@@ -25,6 +25,7 @@
 //!   "current": { "fmu": "Current", "parameters": { "speed": 0.3, … } },   (optional)
 //!   "navigation": { "sensors": { "fmu": "Sensors", "parameters": { … } },
 //!                   "filter": { "fmu": "Navigation", "parameters": { … } } },   (optional)
+//!   "tether": { "fmu": "Tether", "parameters": { "length": 10.0, … } },   (optional)
 //!   "metrics": { "tolerance": 0.05, "jump_time": 90.0, "rms_from": 10.0,
 //!                "steady": [[20.0, 90.0], [120.0, null]], "peak_after": 10.0 },   (optional)
 //!   "runs": [
@@ -32,7 +33,9 @@
 //!     { "key": "mcsmc_rexrov_0.1", "controller": "mcsmc", "communication_step": "paper",
 //!       "vehicle": "RexROV", "lsm_knows_disturbance": false },
 //!     { "key": "…", "controller": "lsm", "navigation": true,
-//!       "parameters": { "disturbance": { "A[4]": 0.0 } } }, …
+//!       "parameters": { "disturbance": { "A[4]": 0.0 } } },
+//!     { "key": "…", "controller": "mcsmc", "tether": true,
+//!       "parameters": { "tether": { "length": 12.0 } } }, …
 //!   ]
 //! }
 //! ```
@@ -45,7 +48,10 @@
 //! A run with `"navigation": true` closes the loop on estimates: the Sensors FMU measures
 //! the plant, the Navigation FMU fuses the measurements, and the controller's `eta` and
 //! `nu` are the filter's `eta_hat` and `nu_hat` (docs/navigation.md).
-//! `experiment/scenarios/realistic.json` uses all three.
+//! A run with `"tether": true` has the scenario's `tether` in the loop: the Tether FMU
+//! takes the plant's `eta`, `nu` (and the current's `v_c`) and its `tau_ext` drives the
+//! plant's (docs/tether.md).
+//! `experiment/scenarios/realistic.json` uses all four.
 
 use std::collections::BTreeMap;
 use std::fmt;
@@ -138,6 +144,9 @@ pub struct RunSpec {
     /// (the scenario's `navigation`).
     #[serde(default)]
     pub navigation: bool,
+    /// The scenario's `tether` pulls on the vehicle (its `tau_ext` drives the plant's).
+    #[serde(default)]
+    pub tether: bool,
     /// Parameters the run changes, by component (`plant`, `disturbance`, …), over the
     /// scenario's.
     #[serde(default)]
@@ -154,6 +163,7 @@ impl RunSpec {
             vehicle: None,
             lsm_knows_disturbance: false,
             navigation: false,
+            tether: false,
             parameters: BTreeMap::new(),
         }
     }
@@ -186,6 +196,10 @@ pub struct ScenarioFile {
     /// The sensors and the filter of the runs with `navigation`.
     #[serde(default)]
     pub navigation: Option<NavigationSetup>,
+    /// The tether of the runs with `tether`: the Tether FMU between a top point and the
+    /// vehicle.
+    #[serde(default)]
+    pub tether: Option<ComponentSetup>,
     /// What the metrics measure; default: the paper's definitions.
     #[serde(default)]
     pub metrics: Definitions,
@@ -249,6 +263,9 @@ impl ScenarioFile {
             if run.navigation && self.navigation.is_none() {
                 return Err(format!("run {:?} asks for navigation, the scenario has none", run.key));
             }
+            if run.tether && self.tether.is_none() {
+                return Err(format!("run {:?} asks for a tether, the scenario has none", run.key));
+            }
         }
         Ok(())
     }
@@ -295,6 +312,7 @@ impl ScenarioFile {
             thrusters: self.thrusters.clone(),
             current: self.current.clone(),
             navigation: if run.navigation { self.navigation.clone() } else { None },
+            tether: if run.tether { self.tether.clone() } else { None },
             metrics: self.metrics.clone(),
         };
         for (component, parameters) in &run.parameters {
@@ -335,6 +353,8 @@ pub struct Scenario {
     pub current: Option<ComponentSetup>,
     /// Set when the controller flies on the estimates.
     pub navigation: Option<NavigationSetup>,
+    /// Set when a tether pulls on the vehicle.
+    pub tether: Option<ComponentSetup>,
     pub metrics: Definitions,
 }
 
@@ -345,8 +365,8 @@ impl Scenario {
     }
 
     /// Replaces (or adds) parameters of one component of the loop: `plant`, `controller`,
-    /// `trajectory`, `disturbance`, `thrusters`, `current`, `sensors` or `navigation`. A plant-only change of a
-    /// vehicle parameter is a plant-vs-controller model mismatch: the controller keeps the
+    /// `trajectory`, `disturbance`, `thrusters`, `current`, `sensors`, `navigation` or `tether`.
+    /// A plant-only change of a vehicle parameter is a plant-vs-controller model mismatch: the controller keeps the
     /// nominal model. A component the scenario does not have is refused.
     pub fn override_parameters(
         &mut self,
@@ -362,6 +382,7 @@ impl Scenario {
                 let setup = if component == "thrusters" { &mut self.thrusters } else { &mut self.current };
                 &mut setup.as_mut().ok_or(format!("the scenario has no {component} component"))?.parameters.0
             }
+            "tether" => &mut self.tether.as_mut().ok_or("the run has no tether component")?.parameters.0,
             "sensors" | "navigation" => {
                 let setup = self.navigation.as_mut().ok_or(format!("the run has no {component} component"))?;
                 let setup = if component == "sensors" { &mut setup.sensors } else { &mut setup.filter };
@@ -369,7 +390,7 @@ impl Scenario {
             }
             _ => {
                 return Err(format!(
-                "no component {component:?} (plant, controller, trajectory, disturbance, thrusters, current, sensors, navigation)"
+                "no component {component:?} (plant, controller, trajectory, disturbance, thrusters, current, sensors, navigation, tether)"
             ))
             }
         };

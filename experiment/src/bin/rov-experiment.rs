@@ -47,7 +47,8 @@ struct Cli {
     scenario: PathBuf,
 
     /// The folder holding RovPlant.fmu, Mcsmc.fmu, Lsm.fmu, Trajectory.fmu, Disturbance.fmu
-    /// (and Thrusters.fmu, Current.fmu for a scenario with them)
+    /// (and Thrusters.fmu, Current.fmu, Sensors.fmu, Navigation.fmu, Tether.fmu for a
+    /// scenario with them)
     #[arg(long, value_name = "DIR", default_value = "fmus")]
     fmus: PathBuf,
 
@@ -85,7 +86,8 @@ struct Cli {
     csv: Option<PathBuf>,
 
     /// Set a parameter of one component of the loop, after the scenario's: COMPONENT is
-    /// plant, controller, trajectory, disturbance, thrusters or current (repeatable)
+    /// plant, controller, trajectory, disturbance, thrusters, current, sensors, navigation or
+    /// tether (repeatable)
     #[arg(long = "set", value_name = "COMPONENT.NAME=VALUE", value_parser = parse_setting)]
     settings: Vec<(String, String, f64)>,
 
@@ -117,6 +119,9 @@ struct BatchRun {
     /// Fly on the scenario's sensors and navigation filter.
     #[serde(default)]
     navigation: bool,
+    /// With the scenario's tether pulling on the vehicle.
+    #[serde(default)]
+    tether: bool,
     #[serde(default)]
     step: Option<f64>,
     #[serde(default)]
@@ -213,13 +218,14 @@ fn run(cli: Cli) -> Result<(), String> {
         for spec in &file.runs {
             let s = file.scenario(spec)?;
             println!(
-                "{}\t{:?}\t{}\th = {} s{}{}",
+                "{}\t{:?}\t{}\th = {} s{}{}{}",
                 spec.key.as_deref().unwrap_or("-"),
                 s.controller,
                 s.vehicle,
                 s.step,
                 if s.lsm_knows_disturbance { "\tdisturbance fed forward" } else { "" },
-                if s.navigation.is_some() { "\ton estimates" } else { "" }
+                if s.navigation.is_some() { "\ton estimates" } else { "" },
+                if s.tether.is_some() { "\ttethered" } else { "" }
             );
         }
         return Ok(());
@@ -269,7 +275,8 @@ fn run(cli: Cli) -> Result<(), String> {
                 Row::header(
                     scenario.thrusters.is_some(),
                     scenario.current.is_some(),
-                    scenario.navigation.is_some()
+                    scenario.navigation.is_some(),
+                    scenario.tether.is_some()
                 )
             )?;
             for row in &result.rows {
@@ -329,6 +336,7 @@ fn batch_scenario(
     let spec = RunSpec {
         lsm_knows_disturbance: run.lsm_knows_disturbance,
         navigation: run.navigation,
+        tether: run.tether,
         ..RunSpec::with(run.controller)
     };
     let mut scenario = file.scenario(&spec)?;
