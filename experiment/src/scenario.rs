@@ -451,6 +451,24 @@ mod tests {
     }
 
     #[test]
+    fn only_a_run_with_tether_has_the_tether() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/realistic.json");
+        let file = ScenarioFile::load(&path).unwrap();
+        let mut s = file.scenario(file.run("realistic_tether_lsm").unwrap()).unwrap();
+        let tether = s.tether.as_ref().expect("the run has the tether");
+        assert_eq!(tether.fmu, "Tether");
+        s.override_parameters("tether", &[("length".into(), 12.0), ("C_n".into(), 1.0)]).unwrap();
+        let parameters = &s.tether.as_ref().unwrap().parameters.0;
+        assert!(parameters.contains(&("length".into(), 12.0)) && parameters.contains(&("C_n".into(), 1.0)));
+        let mut plain = file.scenario(file.run("realistic_current_lsm").unwrap()).unwrap();
+        assert!(plain.tether.is_none());
+        assert!(plain.override_parameters("tether", &[]).unwrap_err().contains("no tether"));
+        let mut paper = ScenarioFile::paper().unwrap();
+        paper.runs[0].tether = true;
+        assert!(paper.check().unwrap_err().contains("asks for a tether"));
+    }
+
+    #[test]
     fn duplicate_and_unknown_entries_are_refused() {
         let twice: Result<Parameters, _> = serde_json::from_str(r#"{"a": 1, "a": 2}"#);
         assert!(twice.unwrap_err().to_string().contains("given twice"));

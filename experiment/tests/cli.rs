@@ -62,7 +62,9 @@ fn list_runs_prints_the_scenario_file_runs() {
             "realistic_current_mcsmc",
             "realistic_current_lsm",
             "realistic_nav_mcsmc",
-            "realistic_nav_lsm"
+            "realistic_nav_lsm",
+            "realistic_tether_mcsmc",
+            "realistic_tether_lsm"
         ]
     );
     assert!(!rov_experiment(&["--list-runs", "--run", "mcsmc"]).status.success());
