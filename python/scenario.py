@@ -2,7 +2,9 @@
 experiment/scenarios/paper.json holds the paper's (docs/experiment.md). Its schema is
 described in experiment/src/scenario.rs; in short: named vehicle parameter sets and
 communication steps, the defaults (vehicle, step, stop time, log interval), each FMU's
-parameters by their FMU names, and the list of runs the report makes.
+parameters by their FMU names (the optional thrusters, current, navigation and tether
+among them), and the list of runs the report makes (a run with "navigation": true flies
+on estimates, one with "tether": true has the tether in the loop).
 
     paper = Scenario.load()
     run = paper.run("lsm")                  # the scenario's defaults with LSM
@@ -62,6 +64,8 @@ class Run:
     current: dict | None = None
     # Flying on estimates: {"sensors": {"fmu": ..., "parameters": ...}, "filter": {...}}.
     navigation: dict | None = None
+    # A tether pulling on the vehicle (its tau_ext drives the plant's): {"fmu": ..., "parameters": {...}}.
+    tether: dict | None = None
 
     @property
     def plant(self):
@@ -86,7 +90,8 @@ class Run:
             name += " with the true disturbance fed forward (the paper's eq. 10)" if self.lsm_knows_disturbance \
                 else " (disturbance unknown)"
         on = ", on estimates" if self.navigation else ""
-        return f"{name}{on}, {self.vehicle}, h = {format_step(self.step)}"
+        tethered = ", tethered" if self.tether else ""
+        return f"{name}{on}{tethered}, {self.vehicle}, h = {format_step(self.step)}"
 
     def replace(self, **changes):
         return dataclasses.replace(self, **changes)
@@ -102,8 +107,10 @@ class Run:
                 changes["own_controller_parameters"] = {**self.own_controller_parameters, **values}
             elif component in ("trajectory", "disturbance"):
                 changes[component] = {**getattr(self, component), **values}
-            elif component in ("thrusters", "current"):
+            elif component in ("thrusters", "current", "tether"):
                 setup = getattr(self, component)
+                if setup is None:
+                    raise ValueError(f"the run has no {component} component")
                 changes[component] = {**setup, "parameters": {**setup.get("parameters", {}), **values}}
             elif component in ("sensors", "navigation"):
                 which = "sensors" if component == "sensors" else "filter"
@@ -145,7 +152,7 @@ class Scenario:
         return (self.folder / self.data["vehicles"][name or self.data["vehicle"]]).resolve()
 
     def run(self, controller="mcsmc", communication_step=None, vehicle=None, lsm_knows_disturbance=False, key=None,
-            navigation=False, parameters=None):
+            navigation=False, tether=False, parameters=None):
         """The scenario's defaults with `controller`, and what a run of the file changes."""
         d = self.data
         setup = d["controllers"][controller]
@@ -163,5 +170,6 @@ class Scenario:
             lsm_knows_disturbance=lsm_knows_disturbance,
             thrusters=d.get("thrusters"), current=d.get("current"),
             navigation=d["navigation"] if navigation else None,
+            tether=d["tether"] if tether else None,
         )
         return run.with_parameters(parameters or {})

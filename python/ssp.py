@@ -16,6 +16,7 @@ import zipfile
 from xml.sax.saxutils import quoteattr
 
 import numpy as np
+from fmpy import read_model_description
 from fmpy.ssp.ssd import ParameterSet, read_ssd
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
@@ -60,9 +61,10 @@ def components(run):
     """(name, fmu, inputs, outputs, parameter values) of each element of the system for a
     scenario.Run; a component whose values are empty binds no parameter set. With thrusters
     the controller's tau goes to them and theirs to the plant; with a current its v_c
-    goes to the plant's."""
+    goes to the plant's; with a tether the plant's eta and nu (and the current's v_c) go
+    to it and its tau_ext to the plant's."""
     controller_inputs = ports("eta", "nu", "eta_d", "eta_d_dot", "eta_d_ddot")
-    plant_inputs = ports("tau", "tau_d") + (CURRENT if run.current else [])
+    plant_inputs = ports("tau", "tau_d") + (CURRENT if run.current else []) + (ports("tau_ext") if run.tether else [])
     plant_outputs = ports("eta", "nu") + (ports("nu_dot") if run.navigation else [])
     out = [
         ("Trajectory", "Trajectory", [], ports("eta_d", "eta_d_dot", "eta_d_ddot"), run.trajectory),
@@ -80,6 +82,14 @@ def components(run):
         s, f = run.navigation["sensors"], run.navigation["filter"]
         out.append(("Sensors", s["fmu"], ports("eta", "nu", "nu_dot"), SENSOR_PORTS, dict(s.get("parameters", {}))))
         out.append(("Navigation", f["fmu"], SENSOR_PORTS, ESTIMATE, dict(f.get("parameters", {}))))
+    if run.tether:
+        t = run.tether
+        tether_inputs = ports("eta", "nu") + (CURRENT if run.current else [])
+        # The tether takes its initial shape from its inputs at initialization, which a
+        # master need not have passed on from the plant by then: they start where the
+        # plant does.
+        start = {f"{port}{i}": float(run.plant.get(f"{port}0{i}", 0.0)) for port in ("eta", "nu") for i in SIX}
+        out.append(("Tether", t["fmu"], tether_inputs, ports("tau_ext"), {**start, **t.get("parameters", {})}))
     return out
 
 
@@ -105,6 +115,11 @@ def connections(run):
     if run.navigation:
         out += [("Plant", p, "Sensors", p) for p in ports("eta", "nu", "nu_dot")]
         out += [("Sensors", p, "Navigation", p) for p in SENSOR_PORTS]
+    if run.tether:
+        out += [("Plant", p, "Tether", p) for p in ports("eta", "nu")]
+        if run.current:
+            out += [("Current", p, "Tether", p) for p in CURRENT]
+        out += [("Tether", p, "Plant", p) for p in ports("tau_ext")]
     return out
 
 
@@ -117,9 +132,13 @@ CONNECTIONS = (
 )
 
 
-def ssv_value(v):
+def ssv_value(v, kind=None):
     """A value as the scenario file types it: JSON integers set Integer parameters (the
-    enumeration codes, e.g. the Thrusters' `dynamics`), numbers with a point Real ones."""
+    enumeration codes, e.g. the Thrusters' `dynamics`), numbers with a point Real ones;
+    a parameter the FMU declares Boolean (`kind`, e.g. the Current's
+    `gauss_markov.enabled`, written 1 or 0 in the file) is a Boolean."""
+    if kind == "Boolean":
+        return f'<ssv:Boolean value="{str(bool(v)).lower()}"/>'
     if isinstance(v, bool):
         return f'<ssv:Boolean value="{str(v).lower()}"/>'
     if isinstance(v, int):
@@ -127,8 +146,12 @@ def ssv_value(v):
     return f'<ssv:Real value="{float(v)!r}"/>'
 
 
-def parameter_set_xml(values, name=PARAMETER_SET):
-    rows = "".join(f"    <ssv:Parameter name={quoteattr(k)}>{ssv_value(v)}</ssv:Parameter>\n" for k, v in values)
+def parameter_set_xml(values, name=PARAMETER_SET, types=None):
+    """The parameter set of (name, value) pairs; `types` ({name: FMI type}) marks the
+    Booleans."""
+    types = types or {}
+    rows = "".join(f"    <ssv:Parameter name={quoteattr(k)}>{ssv_value(v, types.get(k))}</ssv:Parameter>\n"
+                   for k, v in values)
     return (
         '<?xml version="1.0" encoding="UTF-8"?>\n'
         '<ssv:ParameterSet xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" '
@@ -193,9 +216,11 @@ def build_ssp(fmu_dir, out_path, run="mcsmc"):
     with zipfile.ZipFile(out_path, "w", zipfile.ZIP_DEFLATED) as z:
         z.writestr("SystemStructure.ssd", ssd_xml(run))
         for name, fmu, _, _, values in components(run):
+            path = pathlib.Path(fmu_dir) / f"{fmu}.fmu"
             if values:
-                z.writestr(f"resources/{name}.ssv", parameter_set_xml(values.items()))
-            z.write(pathlib.Path(fmu_dir) / f"{fmu}.fmu", f"resources/{fmu}.fmu")
+                types = {v.name: v.type for v in read_model_description(str(path), validate=False).modelVariables}
+                z.writestr(f"resources/{name}.ssv", parameter_set_xml(values.items(), types=types))
+            z.write(path, f"resources/{fmu}.fmu")
     return out_path
 
 
@@ -210,7 +235,7 @@ def bound_parameters(ssp_path):
             for parameter_set in binding.parameterValues:
                 for p in parameter_set.parameters:
                     p.name = f"{element.name}.{p.name}"
-                    p.value = float(p.value)
+                    p.value = {"true": 1.0, "false": 0.0}.get(p.value) if p.type == "Boolean" else float(p.value)
                     merged.parameters.append(p)
     return merged
 

@@ -55,3 +55,27 @@ def test_realistic_ssp_wires_thrusters_and_current(fmu_dir, realistic, tmp_path)
     assert np.abs(cosim_end - ours).max() < 0.05
     # The vehicle has closed most of its 1.7 m start error under the thrust limits.
     assert report.position_error(rust)[-1] < 0.6
+
+
+def test_tether_run_ssp_wires_the_tether_and_libcosim_runs_it(fmu_dir, realistic, tmp_path):
+    run = realistic.runs["realistic_tether_mcsmc"]
+    assert run.tether["fmu"] == "Tether" and realistic.runs["realistic_current_mcsmc"].tether is None
+    wires = set(ssp.connections(run))
+    for i in range(1, 7):
+        assert ("Plant", f"eta[{i}]", "Tether", f"eta[{i}]") in wires
+        assert ("Plant", f"nu[{i}]", "Tether", f"nu[{i}]") in wires
+        assert ("Tether", f"tau_ext[{i}]", "Plant", f"tau_ext[{i}]") in wires
+    assert ("Current", "v_c[3]", "Tether", "v_c[3]") in wires
+    # Its initial shape hangs to where the plant starts, whatever the master passes on
+    # before initialization ends; the Current's Gauss-Markov switch is a Boolean.
+    tether = {name: values for name, _, _, _, values in ssp.components(run)}["Tether"]
+    assert [tether[f"eta[{i}]"] for i in range(1, 4)] == [-4.0, -1.0, 6.0]
+    assert '<ssv:Boolean value="true"/>' in ssp.parameter_set_xml(
+        [("gauss_markov.enabled", 1)], types={"gauss_markov.enabled": "Boolean"})
+    path = ssp.build_ssp(fmu_dir, tmp_path / "Realistic-Tether-Mcsmc.ssp", run)
+    pull = [f"Plant.tau_ext[{i}]" for i in range(1, 7)]
+    cosim = libcosim_master.simulate_ssp(path, stop_time=STOP, step_size=run.step, outputs=NAMES + pull)
+    start = [cosim[n][0] for n in NAMES]
+    assert np.allclose(start, [-4.0, -1.0, 6.0], atol=1e-2), f"no kick from the tether at the start: {start}"
+    force = np.array([cosim[n] for n in pull])
+    assert np.isfinite(force).all() and np.abs(force).max() < 50.0
