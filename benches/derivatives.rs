@@ -107,28 +107,29 @@ fn main() {
     let lsm_gains = LsmGains::default();
     let zero = Vector6::zeros();
     let mcsmc_ns = median_ns(SAMPLES, 20_000, || {
-        black_box(mcsmc(&model, &mcsmc_gains, black_box(&m), black_box(&r)).unwrap());
+        black_box(mcsmc(&model, &mcsmc_gains, black_box(&m), black_box(&r), &zero).unwrap());
     });
     let mcsmc_dir = median_ns(SAMPLES, 20_000, || {
         black_box(
-            mcsmc_directional(&model, &mcsmc_gains, black_box(&m), black_box(&r), black_box(&dm), &dr)
-                .unwrap(),
+            mcsmc_directional(
+                &model,
+                &mcsmc_gains,
+                (black_box(&m), black_box(&r), &zero),
+                (black_box(&dm), &dr, &zero),
+            )
+            .unwrap(),
         );
     });
     let lsm_ns = median_ns(SAMPLES, 20_000, || {
-        black_box(lsm(&model, &lsm_gains, black_box(&m), black_box(&r), &zero).unwrap());
+        black_box(lsm(&model, &lsm_gains, black_box(&m), black_box(&r), &zero, &zero).unwrap());
     });
     let lsm_dir = median_ns(SAMPLES, 20_000, || {
         black_box(
             lsm_directional(
                 &model,
                 &lsm_gains,
-                black_box(&m),
-                black_box(&r),
-                &zero,
-                black_box(&dm),
-                &dr,
-                &dtau,
+                (black_box(&m), black_box(&r), &zero, &zero),
+                (black_box(&dm), &dr, &zero, &dtau),
             )
             .unwrap(),
         );

@@ -8,7 +8,7 @@ use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use rov_fmu::control::lsm::{lsm, lsm_directional, LsmGains};
 use rov_fmu::control::mcsmc::{mcsmc, mcsmc_directional, Formulation, McsmcGains};
-use rov_fmu::control::{Command, Measurement, Reference};
+use rov_fmu::control::{Command, IntegralAction, Measurement, Reference};
 use rov_fmu::physics::kinematics::rzyx;
 use rov_fmu::physics::{PlantState, StateParts, Vehicle, VehicleModel};
 
@@ -351,6 +351,8 @@ fn plant_derivative_refuses_the_pitch_singularity() {
 struct ControllerPoint {
     x: Measurement,
     r: Reference,
+    /// The integrator state of E14 (read by the laws with integral action only).
+    z: Vector6<f64>,
     tau_d_hat: Vector6<f64>,
 }
 
@@ -363,6 +365,7 @@ impl ControllerPoint {
         Self {
             x: Measurement { eta, nu: v6(rng, -1.5, 1.5) },
             r: Reference { eta_d, eta_d_dot: v6(rng, -1.0, 1.0), eta_d_ddot: v6(rng, -0.5, 0.5) },
+            z: v6(rng, -0.3, 0.3),
             tau_d_hat: v6(rng, -50.0, 50.0),
         }
     }
@@ -382,6 +385,7 @@ impl ControllerPoint {
                 eta_d_dot: self.r.eta_d_dot + seed.r.eta_d_dot * h,
                 eta_d_ddot: self.r.eta_d_ddot + seed.r.eta_d_ddot * h,
             },
+            z: self.z + seed.z * h,
             tau_d_hat: self.tau_d_hat + seed.tau_d_hat * h,
         }
     }
@@ -433,7 +437,7 @@ struct Mcsmc(McsmcGains);
 
 impl Law for Mcsmc {
     fn value(&self, model: &VehicleModel, p: &ControllerPoint) -> Command {
-        mcsmc(model, &self.0, &p.x, &p.r).unwrap()
+        mcsmc(model, &self.0, &p.x, &p.r, &p.z).unwrap()
     }
     fn directional(
         &self,
@@ -441,11 +445,11 @@ impl Law for Mcsmc {
         p: &ControllerPoint,
         s: &ControllerPoint,
     ) -> (Command, Command) {
-        mcsmc_directional(model, &self.0, &p.x, &p.r, &s.x, &s.r).unwrap()
+        mcsmc_directional(model, &self.0, (&p.x, &p.r, &p.z), (&s.x, &s.r, &s.z)).unwrap()
     }
     fn smooth_at(&self, model: &VehicleModel, p: &ControllerPoint) -> bool {
         let unclipped = McsmcGains { tau_max: Vector6::zeros(), ..self.0.clone() };
-        let tau = mcsmc(model, &unclipped, &p.x, &p.r).unwrap().tau;
+        let tau = mcsmc(model, &unclipped, &p.x, &p.r, &p.z).unwrap().tau;
         away_from_limits(&tau, &self.0.tau_max)
     }
 }
@@ -454,7 +458,7 @@ struct Lsm(LsmGains);
 
 impl Law for Lsm {
     fn value(&self, model: &VehicleModel, p: &ControllerPoint) -> Command {
-        lsm(model, &self.0, &p.x, &p.r, &p.tau_d_hat).unwrap()
+        lsm(model, &self.0, &p.x, &p.r, &p.z, &p.tau_d_hat).unwrap()
     }
     fn directional(
         &self,
@@ -462,11 +466,12 @@ impl Law for Lsm {
         p: &ControllerPoint,
         s: &ControllerPoint,
     ) -> (Command, Command) {
-        lsm_directional(model, &self.0, &p.x, &p.r, &p.tau_d_hat, &s.x, &s.r, &s.tau_d_hat).unwrap()
+        lsm_directional(model, &self.0, (&p.x, &p.r, &p.z, &p.tau_d_hat), (&s.x, &s.r, &s.z, &s.tau_d_hat))
+            .unwrap()
     }
     fn smooth_at(&self, model: &VehicleModel, p: &ControllerPoint) -> bool {
         let unclipped = LsmGains { tau_max: Vector6::zeros(), ..self.0.clone() };
-        let c = lsm(model, &unclipped, &p.x, &p.r, &p.tau_d_hat).unwrap();
+        let c = lsm(model, &unclipped, &p.x, &p.r, &p.z, &p.tau_d_hat).unwrap();
         let sat_ok = c.sliding.iter().all(|s| ((s / self.0.delta).abs() - 1.0).abs() > 1e-3);
         sat_ok && away_from_limits(&c.tau, &self.0.tau_max)
     }
@@ -490,6 +495,17 @@ fn mcsmc_laws(rng: &mut StdRng) -> Vec<(String, Mcsmc)> {
                 k_d: v6(rng, 10.0, 2000.0),
                 formulation,
                 tau_max: v6(rng, 20.0, 600.0),
+                integral: None,
+            }),
+        ));
+        laws.push((
+            format!("MCSMC {formulation:?}, integral action, thrust limits"),
+            Mcsmc(McsmcGains {
+                sigma: v6(rng, 0.5, 20.0),
+                k_d: v6(rng, 10.0, 2000.0),
+                formulation,
+                tau_max: v6(rng, 20.0, 600.0),
+                integral: Some(IntegralAction { k_i: v6(rng, 0.1, 50.0), ..Default::default() }),
             }),
         ));
     }
@@ -507,6 +523,18 @@ fn lsm_laws(rng: &mut StdRng) -> Vec<(String, Lsm)> {
                 k: v6(rng, 0.1, 5.0),
                 delta: 20.0,
                 tau_max: Vector6::zeros(),
+                integral: None,
+            }),
+        ),
+        (
+            "LSM, random gains, integral action".to_string(),
+            Lsm(LsmGains {
+                lambda: v6(rng, 0.5, 20.0),
+                epsilon: v6(rng, 0.1, 5.0),
+                k: v6(rng, 0.1, 5.0),
+                delta: 20.0,
+                tau_max: Vector6::zeros(),
+                integral: Some(IntegralAction { k_i: v6(rng, 0.1, 50.0), ..Default::default() }),
             }),
         ),
         (
@@ -517,6 +545,7 @@ fn lsm_laws(rng: &mut StdRng) -> Vec<(String, Lsm)> {
                 k: v6(rng, 0.1, 5.0),
                 delta: 0.2,
                 tau_max: v6(rng, 20.0, 600.0),
+                integral: None,
             }),
         ),
     ]
@@ -654,7 +683,7 @@ fn lsm_switching_term_is_flat_outside_the_boundary_layer() {
             let mut seed = ControllerPoint::seed(&mut rng);
             seed.x.eta = Vector6::zeros();
             let gains = LsmGains { delta: 0.05, ..Default::default() };
-            let s = lsm(&model, &gains, &p.x, &p.r, &p.tau_d_hat).unwrap().sliding;
+            let s = lsm(&model, &gains, &p.x, &p.r, &p.z, &p.tau_d_hat).unwrap().sliding;
             if !s.iter().all(|v| v.abs() > gains.delta) {
                 continue;
             }

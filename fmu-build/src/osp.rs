@@ -137,11 +137,15 @@ fn real_unit(v: &Variable) -> Option<&'static str> {
 
 /// The six-vector inputs and outputs of a table, in declaration order: six consecutive Real
 /// variables `p[1]` … `p[6]` of one causality, and no `p[7]` (eight thrusts are not a
-/// force and a torque).
+/// force and a torque), with a plain name `p`.
 fn six_vectors(info: &ModelInfo) -> Vec<SixVector<'_>> {
     let mut found = Vec::new();
     for (start, window) in info.variables.windows(6).enumerate() {
         let Some(port) = window[0].name.strip_suffix("[1]") else { continue };
+        // A structured name (`integral.z`) is a part's inner variable, not a port.
+        if port.contains('.') {
+            continue;
+        }
         if info.variables.get(start + 6).is_some_and(|next| next.name == format!("{port}[7]")) {
             continue;
         }

@@ -112,6 +112,14 @@ pub trait Model: Sized + Send + Clone + 'static {
     /// Whether `step` advances a state of the model's own. The shell then checks the
     /// outputs after every step and puts the state back if they are not finite.
     const HAS_STATE: bool = false;
+
+    /// Whether this instance's `step` advances a state: [`Model::HAS_STATE`], unless a
+    /// parameter switches the state on (a controller's integral action) and the instance
+    /// says so here.
+    #[inline]
+    fn has_state(&self) -> bool {
+        Self::HAS_STATE
+    }
     /// Model Exchange: how many event indicators `event_indicators` writes.
     const EVENT_INDICATORS: usize = 0;
 

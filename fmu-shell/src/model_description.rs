@@ -12,6 +12,7 @@ pub(super) type UnitDefinition = (&'static str, [i32; 4], Option<(&'static str, 
 /// SI decomposition of each unit the FMUs use.
 pub(super) const UNITS: &[UnitDefinition] = &[
     ("1/s", [0, 0, -1, 0], None),
+    ("1/s2", [0, 0, -2, 0], None),
     ("J", [1, 2, -2, 0], None),
     ("N", [1, 1, -2, 0], None),
     ("N.m", [1, 2, -2, 0], None),
@@ -27,6 +28,7 @@ pub(super) const UNITS: &[UnitDefinition] = &[
     ("kg/m", [1, -1, 0, 0], None),
     ("kg/m3", [1, -3, 0, 0], None),
     ("m", [0, 1, 0, 0], None),
+    ("m.s", [0, 1, 1, 0], None),
     ("m/s", [0, 1, -1, 0], None),
     ("m/s2", [0, 1, -2, 0], None),
     ("m2", [0, 2, 0, 0], None),
@@ -34,6 +36,7 @@ pub(super) const UNITS: &[UnitDefinition] = &[
     ("m2/s4", [0, 2, -4, 0], None),
     ("m3", [0, 3, 0, 0], None),
     ("rad", [0, 0, 0, 1], Some(("deg", 57.295_779_513_082_32))),
+    ("rad.s", [0, 0, 1, 1], Some(("deg.s", 57.295_779_513_082_32))),
     ("rad/s", [0, 0, -1, 1], Some(("deg/s", 57.295_779_513_082_32))),
     ("rad/s2", [0, 0, -2, 1], Some(("deg/s2", 57.295_779_513_082_32))),
     ("rad2", [0, 0, 0, 2], None),

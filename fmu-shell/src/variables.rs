@@ -412,13 +412,19 @@ impl TableBuilder {
 
     /// A continuous Real input with start value 0.
     pub fn input(&mut self, name: &str, unit: Option<&'static str>, what: &str) -> RealRef {
+        self.input_from(name, unit, 0.0, what)
+    }
+
+    /// A continuous Real input with the start value `start`: what the model sees until the
+    /// master sets it (a neutral value where 0 is not).
+    pub fn input_from(&mut self, name: &str, unit: Option<&'static str>, start: f64, what: &str) -> RealRef {
         RealRef(self.push(Variable {
             name: name.into(),
             description: what.into(),
             causality: Causality::Input,
             variability: Variability::Continuous,
             kind: Kind::Real { unit },
-            start: Some(0.0),
+            start: Some(start),
             bounds: ANY,
             dependencies: Vec::new(),
             derivative_of: None,

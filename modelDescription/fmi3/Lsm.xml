@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Lsm"
-  instantiationToken="{99c3a576-f5c8-51a2-a914-3170ab39b019}"
+  instantiationToken="{090e028e-b009-556c-8a44-3f4b4641cce9}"
   description="Conventional sliding mode trajectory-tracking controller with saturation (docs/model.md E7)"
   generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured">
@@ -37,6 +37,9 @@
     <Unit name="1/s">
       <BaseUnit s="-1"/>
     </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
+    </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
@@ -70,6 +73,9 @@
     <Unit name="m">
       <BaseUnit m="1"/>
     </Unit>
+    <Unit name="m.s">
+      <BaseUnit m="1" s="1"/>
+    </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
@@ -83,6 +89,10 @@
       <BaseUnit rad="1"/>
       <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
+    <Unit name="rad.s">
+      <BaseUnit s="1" rad="1"/>
+      <DisplayUnit name="deg.s" factor="57.29577951308232"/>
+    </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
@@ -94,6 +104,7 @@
   </UnitDefinitions>
   <TypeDefinitions>
     <Float64Type name="1/s" unit="1/s"/>
+    <Float64Type name="1/s2" unit="1/s2"/>
     <Float64Type name="N" unit="N"/>
     <Float64Type name="N.m" unit="N.m"/>
     <Float64Type name="N.m.s/rad" unit="N.m.s/rad"/>
@@ -105,10 +116,12 @@
     <Float64Type name="kg.m2" unit="kg.m2"/>
     <Float64Type name="kg/m3" unit="kg/m3"/>
     <Float64Type name="m" unit="m"/>
+    <Float64Type name="m.s" unit="m.s"/>
     <Float64Type name="m/s" unit="m/s"/>
     <Float64Type name="m/s2" unit="m/s2"/>
     <Float64Type name="m3" unit="m3"/>
     <Float64Type name="rad" unit="rad" displayUnit="deg"/>
+    <Float64Type name="rad.s" unit="rad.s" displayUnit="deg.s"/>
     <Float64Type name="rad/s" unit="rad/s" displayUnit="deg/s"/>
     <Float64Type name="rad/s2" unit="rad/s2" displayUnit="deg/s2"/>
   </TypeDefinitions>
@@ -183,14 +196,34 @@
       <Dimension start="6"/>
     </Float64>
     <Float64 name="Delta" valueReference="23" description="Boundary-layer width Delta of sat(S/Delta)" causality="parameter" variability="fixed" min="2.2250738585072014e-308" start="1"/>
-    <Float64 name="time" valueReference="24" description="Simulation time" causality="independent" variability="continuous"/>
+    <Boolean name="integral" valueReference="24" description="Integral action on the tracking error (docs/model.md E14)" causality="parameter" variability="fixed" start="false"/>
+    <Float64 name="K_I" valueReference="25" description="Integral gain K_I; elements: north position x; east position y; down position z; roll angle phi; pitch angle theta; yaw angle psi" causality="parameter" variability="fixed" declaredType="1/s2" min="0" start="25 25 25 25 25 25">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="integral.limit" valueReference="26" description="Integrator limit |z| &lt;= limit (0: none); elements: north position error; east position error; down position error; roll angle error; pitch angle error; yaw angle error; units: m.s, m.s, m.s, rad.s, rad.s, rad.s" causality="parameter" variability="fixed" min="0" start="0 0 0 0 0 0">
+      <Dimension start="6"/>
+    </Float64>
+    <Boolean name="integral.anti_windup" valueReference="27" description="Hold z where integrating would grow |z| while the command is limited (E14)" causality="parameter" variability="fixed" start="true"/>
+    <Float64 name="alpha" valueReference="28" description="Fraction of tau the thrusters produce (their scale; 1: all of it), for the anti-windup" causality="input" variability="continuous" start="1"/>
+    <Float64 name="integral.z" valueReference="29" description="Integral of the tracking error z; elements: north position error; east position error; down position error; roll angle error; pitch angle error; yaw angle error; units: m.s, m.s, m.s, rad.s, rad.s, rad.s" causality="output" variability="continuous" initial="calculated">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="integral.z_dot" valueReference="30" description="Rate of z; elements: north position x; east position y; down position z; roll angle phi; pitch angle theta; yaw angle psi; units: m, m, m, rad, rad, rad" causality="output" variability="continuous" initial="calculated" derivative="29">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="time" valueReference="31" description="Simulation time" causality="independent" variability="continuous"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="5" dependencies="0 1 2 3 4 19" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="6" dependencies="0 1 2 3" dependenciesKind="dependent dependent dependent dependent"/>
-    <Output valueReference="7" dependencies="0 1 2 3" dependenciesKind="dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="5" dependencies="0 1 2 3 4 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="6" dependencies="0 1 2 3 8 9 10 11 12 13 14 15 16 17 18 20 21 22 23" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="7" dependencies="0 1 2 3 8 9 10 11 12 13 14 15 16 17 18 20 21 22 23" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="5" dependencies="0 1 2 3 4 19 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="6" dependencies="0 1 2 3 29" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <Output valueReference="7" dependencies="0 1 2 3 29" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <Output valueReference="29" dependencies="" dependenciesKind=""/>
+    <Output valueReference="30" dependencies="0 1 2 3 4 19 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="30" dependencies="0 1 2 3 4 19 28 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="5" dependencies="0 1 2 3 4 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="6" dependencies="0 1 2 3 8 9 10 11 12 13 14 15 16 17 18 20 21 22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="7" dependencies="0 1 2 3 8 9 10 11 12 13 14 15 16 17 18 20 21 22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="29" dependencies="8 9 10 11 12 13 14 15 16 17 18 20 21 22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="30" dependencies="0 1 2 3 4 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
   </ModelStructure>
 </fmiModelDescription>

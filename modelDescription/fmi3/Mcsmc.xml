@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Mcsmc"
-  instantiationToken="{c18dec58-f40e-5e23-9a03-51a0d4394269}"
+  instantiationToken="{d429b50d-bd4c-5c69-98e8-3adf62af34dd}"
   description="Model-compensated sliding mode trajectory-tracking controller (docs/model.md E8)"
   generationTool="fmu-shell 0.1.0"
   variableNamingConvention="structured">
@@ -36,6 +36,9 @@
   <UnitDefinitions>
     <Unit name="1/s">
       <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
     </Unit>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -73,6 +76,9 @@
     <Unit name="m">
       <BaseUnit m="1"/>
     </Unit>
+    <Unit name="m.s">
+      <BaseUnit m="1" s="1"/>
+    </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
@@ -86,6 +92,10 @@
       <BaseUnit rad="1"/>
       <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
+    <Unit name="rad.s">
+      <BaseUnit s="1" rad="1"/>
+      <DisplayUnit name="deg.s" factor="57.29577951308232"/>
+    </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
@@ -97,6 +107,7 @@
   </UnitDefinitions>
   <TypeDefinitions>
     <Float64Type name="1/s" unit="1/s"/>
+    <Float64Type name="1/s2" unit="1/s2"/>
     <Float64Type name="J" unit="J"/>
     <Float64Type name="N" unit="N"/>
     <Float64Type name="N.m" unit="N.m"/>
@@ -109,10 +120,12 @@
     <Float64Type name="kg.m2" unit="kg.m2"/>
     <Float64Type name="kg/m3" unit="kg/m3"/>
     <Float64Type name="m" unit="m"/>
+    <Float64Type name="m.s" unit="m.s"/>
     <Float64Type name="m/s" unit="m/s"/>
     <Float64Type name="m/s2" unit="m/s2"/>
     <Float64Type name="m3" unit="m3"/>
     <Float64Type name="rad" unit="rad" displayUnit="deg"/>
+    <Float64Type name="rad.s" unit="rad.s" displayUnit="deg.s"/>
     <Float64Type name="rad/s" unit="rad/s" displayUnit="deg/s"/>
     <Float64Type name="rad/s2" unit="rad/s2" displayUnit="deg/s2"/>
   </TypeDefinitions>
@@ -181,14 +194,34 @@
       <Dimension start="6"/>
     </Float64>
     <Int32 name="formulation" valueReference="21" description="Reference velocity: frame-consistent (docs/model.md E8) or the paper&apos;s literal eq. 14 (1 = frame_consistent, 2 = paper_literal)" causality="parameter" variability="fixed" min="1" max="2" start="1"/>
-    <Float64 name="time" valueReference="22" description="Simulation time" causality="independent" variability="continuous"/>
+    <Boolean name="integral" valueReference="22" description="Integral action on the tracking error (docs/model.md E14)" causality="parameter" variability="fixed" start="false"/>
+    <Float64 name="K_I" valueReference="23" description="Integral gain K_I; elements: north position x; east position y; down position z; roll angle phi; pitch angle theta; yaw angle psi" causality="parameter" variability="fixed" declaredType="1/s2" min="0" start="25 25 25 25 25 25">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="integral.limit" valueReference="24" description="Integrator limit |z| &lt;= limit (0: none); elements: north position error; east position error; down position error; roll angle error; pitch angle error; yaw angle error; units: m.s, m.s, m.s, rad.s, rad.s, rad.s" causality="parameter" variability="fixed" min="0" start="0 0 0 0 0 0">
+      <Dimension start="6"/>
+    </Float64>
+    <Boolean name="integral.anti_windup" valueReference="25" description="Hold z where integrating would grow |z| while the command is limited (E14)" causality="parameter" variability="fixed" start="true"/>
+    <Float64 name="alpha" valueReference="26" description="Fraction of tau the thrusters produce (their scale; 1: all of it), for the anti-windup" causality="input" variability="continuous" start="1"/>
+    <Float64 name="integral.z" valueReference="27" description="Integral of the tracking error z; elements: north position error; east position error; down position error; roll angle error; pitch angle error; yaw angle error; units: m.s, m.s, m.s, rad.s, rad.s, rad.s" causality="output" variability="continuous" initial="calculated">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="integral.z_dot" valueReference="28" description="Rate of z; elements: north position x; east position y; down position z; roll angle phi; pitch angle theta; yaw angle psi; units: m, m, m, rad, rad, rad" causality="output" variability="continuous" initial="calculated" derivative="27">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="time" valueReference="29" description="Simulation time" causality="independent" variability="continuous"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="5" dependencies="0 1 2 3 4" dependenciesKind="dependent dependent dependent dependent dependent"/>
-    <Output valueReference="6" dependencies="0 1 2 3" dependenciesKind="dependent dependent dependent dependent"/>
-    <Output valueReference="7" dependencies="0 1 2 3" dependenciesKind="dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="5" dependencies="0 1 2 3 4 8 9 10 11 12 13 14 15 16 17 18 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="6" dependencies="0 1 2 3 8 9 10 11 12 13 14 15 16 17 18 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <InitialUnknown valueReference="7" dependencies="0 1 2 3 8 9 10 11 12 13 14 15 16 17 18 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="5" dependencies="0 1 2 3 4 27" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="6" dependencies="0 1 2 3 27" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <Output valueReference="7" dependencies="0 1 2 3 27" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <Output valueReference="27" dependencies="" dependenciesKind=""/>
+    <Output valueReference="28" dependencies="0 1 2 3 4 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="28" dependencies="0 1 2 3 4 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="5" dependencies="0 1 2 3 4 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="6" dependencies="0 1 2 3 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="7" dependencies="0 1 2 3 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="27" dependencies="8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="28" dependencies="0 1 2 3 4 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
   </ModelStructure>
 </fmiModelDescription>

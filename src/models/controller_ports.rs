@@ -1,8 +1,13 @@
 //! Ports both controllers share: measured state and reference in, thrust, sliding
-//! variable and Lyapunov function out, nominal vehicle and thrust limits as parameters.
+//! variable and Lyapunov function out, nominal vehicle and thrust limits as parameters;
+//! and the integral action of docs/model.md E14 with its state.
 
-use crate::control::{Command, Measurement, Reference};
-use crate::fmi::{Components, DefaultExperiment, Port, RealRef, TableBuilder, Values, Vec6Ref, NON_NEGATIVE};
+use nalgebra::Vector6;
+
+use crate::control::{command_limited, pose_error, Command, IntegralAction, Measurement, Reference};
+use crate::fmi::{
+    BooleanRef, Components, DefaultExperiment, Port, RealRef, TableBuilder, Values, Vec6Ref, NON_NEGATIVE,
+};
 use crate::models::components::{units, BODY_FORCE, BODY_VELOCITY, POSE, POSE_ACCELERATION, POSE_RATE};
 use crate::models::vehicle_parameters::VehicleParameters;
 use crate::physics::Vehicle;
@@ -63,7 +68,7 @@ impl ControllerPorts {
         p
     }
 
-    fn state_and_reference(&self) -> [&dyn Port; 5] {
+    pub fn state_and_reference(&self) -> [&dyn Port; 5] {
         [&self.eta, &self.nu, &self.eta_d, &self.eta_d_dot, &self.eta_d_ddot]
     }
 
@@ -84,4 +89,137 @@ impl ControllerPorts {
         values.set_vec6(self.sliding, &command.sliding);
         values.set_real(self.lyapunov, command.lyapunov);
     }
+}
+
+/// The integral of the tracking error, z of E14, per axis of η.
+const INTEGRAL: Components = Components {
+    names: [
+        "north position error",
+        "east position error",
+        "down position error",
+        "roll angle error",
+        "pitch angle error",
+        "yaw angle error",
+    ],
+    units: ["m.s", "m.s", "m.s", "rad.s", "rad.s", "rad.s"],
+};
+
+/// The ports of E14's integral action. Each controller declares them after all of its
+/// own variables, so that no value reference of a controller without them moves.
+#[derive(Debug)]
+pub struct IntegralPorts {
+    pub enabled: BooleanRef,
+    pub k_i: Vec6Ref,
+    pub limit: Vec6Ref,
+    pub anti_windup: BooleanRef,
+    pub alpha: RealRef,
+    pub z: Vec6Ref,
+    pub z_dot: Vec6Ref,
+}
+
+impl IntegralPorts {
+    /// `other_inputs`: the controller's inputs beyond the common ones (LSM's τ̂_d), on which
+    /// ż depends through the thrust limit.
+    pub fn declare(t: &mut TableBuilder, common: &ControllerPorts, other_inputs: &[&dyn Port]) -> Self {
+        let d = IntegralAction::default();
+        let p = Self {
+            enabled: t.boolean(
+                "integral",
+                false,
+                "Integral action on the tracking error (docs/model.md E14)",
+            ),
+            k_i: t.real6("K_I", &POSE, [Some("1/s2"); 6], d.k_i, NON_NEGATIVE, "Integral gain K_I"),
+            limit: t.real6(
+                "integral.limit",
+                &INTEGRAL,
+                units(&INTEGRAL),
+                d.limit,
+                NON_NEGATIVE,
+                "Integrator limit |z| <= limit (0: none)",
+            ),
+            anti_windup: t.boolean(
+                "integral.anti_windup",
+                d.anti_windup,
+                "Hold z where integrating would grow |z| while the command is limited (E14)",
+            ),
+            alpha: t.input_from(
+                "alpha",
+                None,
+                1.0,
+                "Fraction of tau the thrusters produce (their scale; 1: all of it), for the anti-windup",
+            ),
+            z: t.output6("integral.z", &INTEGRAL, "Integral of the tracking error z"),
+            z_dot: t.output6("integral.z_dot", &POSE, "Rate of z"),
+        };
+        let [eta, nu, eta_d, eta_d_dot, eta_d_ddot] = common.state_and_reference();
+        for output in [&common.tau as &dyn Port, &common.sliding, &common.lyapunov] {
+            t.depends_on(output, [&p.z as &dyn Port]);
+        }
+        // ż is η̃ on the axes that integrate; which ones do depends on the command's limit.
+        let rate_inputs = [eta, nu, eta_d, eta_d_dot, eta_d_ddot, &p.alpha, &p.z];
+        t.depends_on(&p.z_dot, rate_inputs.into_iter().chain(other_inputs.iter().copied()));
+        t.states(&p.z, &p.z_dot, 1.0);
+        p
+    }
+
+    /// The integral action, if the parameters switch it on.
+    pub fn read(&self, values: &Values) -> Option<IntegralAction> {
+        values.boolean(self.enabled).then(|| IntegralAction {
+            k_i: values.vec6(self.k_i),
+            limit: values.vec6(self.limit),
+            anti_windup: values.boolean(self.anti_windup),
+        })
+    }
+
+    /// E14's ż at the current inputs, for a command `tau` (clipped at `tau_max`); with the
+    /// mask of the axes that integrate.
+    pub fn rate(
+        &self,
+        action: &IntegralAction,
+        common: &ControllerPorts,
+        values: &Values,
+        z: &Vector6<f64>,
+        (tau, tau_max): (&Vector6<f64>, &Vector6<f64>),
+    ) -> (Vector6<f64>, [bool; 6]) {
+        let error = pose_error(&values.vec6(common.eta), &values.vec6(common.eta_d));
+        let limited = command_limited(tau, tau_max, values.real(self.alpha));
+        (action.rate(z, &error, limited), action.integrating(z, &error, limited))
+    }
+
+    /// E14 over a step h with the inputs held.
+    pub fn advance(
+        &self,
+        action: &IntegralAction,
+        common: &ControllerPorts,
+        values: &Values,
+        z: &Vector6<f64>,
+        (tau, tau_max): (&Vector6<f64>, &Vector6<f64>),
+        h: f64,
+    ) -> Vector6<f64> {
+        let error = pose_error(&values.vec6(common.eta), &values.vec6(common.eta_d));
+        action.advance(z, &error, command_limited(tau, tau_max, values.real(self.alpha)), h)
+    }
+
+    /// d(ż) along a seed: dη̃ on the axes that integrate (the wrapping has slope 1).
+    pub fn rate_derivative(
+        &self,
+        common: &ControllerPorts,
+        seed: &Values,
+        integrating: [bool; 6],
+    ) -> Vector6<f64> {
+        let d_error = seed.vec6(common.eta) - seed.vec6(common.eta_d);
+        Vector6::from_fn(|i, _| if integrating[i] { d_error[i] } else { 0.0 })
+    }
+
+    pub fn write(&self, values: &mut Values, z: &Vector6<f64>) {
+        values.set_vec6(self.z, z);
+    }
+}
+
+/// A controller's saved state: z, six finite numbers.
+pub fn integral_state(saved: &[f64]) -> Result<Vector6<f64>, String> {
+    if saved.len() != 6 || !saved.iter().all(|v| v.is_finite()) {
+        return Err(format!("a controller's state is its integral z, 6 finite numbers, got {saved:?}"));
+    }
+    Ok(Vector6::from_column_slice(saved))
 }

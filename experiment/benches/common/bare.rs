@@ -116,10 +116,10 @@ pub fn run(scenario: &Scenario) -> Metrics {
         assert!(state.iter().all(|v| v.is_finite() && v.abs() <= STATE_BOUND), "diverged at {t}");
         let m = Measurement { eta: x.eta(), nu: x.nu() };
         let tau = match scenario.controller {
-            Controller::Mcsmc => mcsmc(&model, &mc, &m, &r).unwrap().tau,
+            Controller::Mcsmc => mcsmc(&model, &mc, &m, &r, &Vector6::zeros()).unwrap().tau,
             Controller::Lsm => {
                 let hat = if scenario.lsm_knows_disturbance { tau_d } else { Vector6::zeros() };
-                lsm(&model, &ls, &m, &r, &hat).unwrap().tau
+                lsm(&model, &ls, &m, &r, &Vector6::zeros(), &hat).unwrap().tau
             }
         };
         let mut reference = [0.0; 18];

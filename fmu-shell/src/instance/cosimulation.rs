@@ -14,7 +14,8 @@ impl<M: Model> Instance<M> {
         // A model with a state of its own is checked after the step as well: keep the state
         // it had, so that a step with non-finite results can be undone. A model that tells
         // its state in numbers (Model::save_state) is kept as those; any other is cloned.
-        if M::HAS_STATE {
+        let has_state = model.has_state();
+        if has_state {
             model.save_state_into(&mut self.undo);
             if self.undo.is_empty() {
                 self.undo_model = Some(model.clone());
@@ -23,7 +24,7 @@ impl<M: Model> Instance<M> {
         let outcome = model.step(&def.ports, &self.values, t, h).and_then(|()| {
             self.time = end;
             self.outputs_stale();
-            if M::HAS_STATE || !def.info.has_inputs {
+            if has_state || !def.info.has_inputs {
                 // The outputs now depend on the new state and time alone: evaluate them
                 // here so that the step, not a later read, reports a non-finite result.
                 self.evaluate_outputs(end)
@@ -77,9 +78,11 @@ impl<M: Model> Instance<M> {
     fn discard_step(&mut self, t: f64, h: f64, why: String) -> FmiError {
         if let Some(before) = self.undo_model.take() {
             self.model = Some(before);
-        } else if M::HAS_STATE {
+        } else {
             let model = self.model.as_mut().expect("a model exists after initialization");
-            model.restore_state(&self.undo).expect("a model takes back the state it saved");
+            if model.has_state() {
+                model.restore_state(&self.undo).expect("a model takes back the state it saved");
+            }
         }
         self.time = t;
         self.outputs_stale();

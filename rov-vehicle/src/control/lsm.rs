@@ -4,12 +4,14 @@
 use nalgebra::Vector6;
 
 use super::{
-    saturate_thrust, Command, CommandDerivative, Inputs, Law, Measurement, Reference, TrackingError,
+    saturate_thrust, Command, CommandDerivative, Inputs, IntegralAction, Law, Measurement, Reference,
+    TrackingError,
 };
 use crate::physics::scalar::{join, scale, Real};
 use crate::physics::{PitchSingularity, VehicleModel};
 
-/// LSM gains (paper §4: Λ = 10, ε = 2.5, k = 3), boundary layer Δ (default 1).
+/// LSM gains (paper §4: Λ = 10, ε = 2.5, k = 3), boundary layer Δ (default 1), and the
+/// optional integral action of E14 (off in the paper).
 #[derive(Debug, Clone, PartialEq)]
 pub struct LsmGains {
     pub lambda: Vector6<f64>,
@@ -17,6 +19,7 @@ pub struct LsmGains {
     pub k: Vector6<f64>,
     pub delta: f64,
     pub tau_max: Vector6<f64>,
+    pub integral: Option<IntegralAction>,
 }
 
 impl Default for LsmGains {
@@ -27,6 +30,7 @@ impl Default for LsmGains {
             k: Vector6::repeat(3.0),
             delta: 1.0,
             tau_max: Vector6::zeros(),
+            integral: None,
         }
     }
 }
@@ -47,13 +51,16 @@ fn law<T: Real>(
     tau_d_hat: &Vector6<T>,
 ) -> Result<Law<T>, PitchSingularity> {
     let e = TrackingError::from_parts(&u.eta, &u.nu, &u.eta_d, &u.eta_d_dot)?;
-    let s = e.eta_dot + scale(&gains.lambda, &e.eta);
+    // Λη̃ and its rate Λη̃̇; with E14, Λη̃ + K_I z and Λη̃̇ + K_I η̃ (the law takes ż = η̃).
+    let (mut error, mut error_rate) = (scale(&gains.lambda, &e.eta), scale(&gains.lambda, &e.eta_dot));
+    if let Some(integral) = &gains.integral {
+        error += scale(&integral.k_i, &u.z);
+        error_rate += scale(&integral.k_i, &e.eta);
+    }
+    let s = e.eta_dot + error;
     let switching = Vector6::from_fn(|i, _| sat(s[i] / gains.delta) * gains.epsilon[i]);
-    let desired_eta_ddot = u.eta_d_ddot
-        - scale(&gains.lambda, &e.eta_dot)
-        - e.j.derivative_apply(&u.nu, &u.nu)
-        - switching
-        - scale(&gains.k, &s);
+    let desired_eta_ddot =
+        u.eta_d_ddot - error_rate - e.j.derivative_apply(&u.nu, &u.nu) - switching - scale(&gains.k, &s);
     let nu_dot_command = e.j.apply_inverse(&desired_eta_ddot);
     let tau = T::mat_vec(&model.mass_matrix, &nu_dot_command)
         + model.coriolis_force(&u.nu, &u.nu)
@@ -64,35 +71,32 @@ fn law<T: Real>(
 }
 
 /// E7: S = η̃̇ + Λη̃;
-/// τ = M J⁻¹[η̈_d − Λη̃̇ − J̇ν − ε sat(S/Δ) − kS] + C(ν)ν + D(ν)ν + g(η) − τ̂_d.
+/// τ = M J⁻¹[η̈_d − Λη̃̇ − J̇ν − ε sat(S/Δ) − kS] + C(ν)ν + D(ν)ν + g(η) − τ̂_d. `z` is the
+/// integrator state of E14, read only with `gains.integral`.
 pub fn lsm(
     model: &VehicleModel,
     gains: &LsmGains,
     x: &Measurement,
     r: &Reference,
+    z: &Vector6<f64>,
     tau_d_hat: &Vector6<f64>,
 ) -> Result<Command, PitchSingularity> {
-    Ok(law(model, gains, &Inputs::new(x, r), tau_d_hat)?.command())
+    Ok(law(model, gains, &Inputs::new(x, r, z), tau_d_hat)?.command())
 }
 
 /// E7 and its exact directional derivative along the seed (dη, dν) = `dx`,
-/// (dη_d, dη̇_d, dη̈_d) = `dr`, dτ̂_d = `d_tau_d_hat`: returns (the command, ∂τ·seed,
+/// (dη_d, dη̇_d, dη̈_d) = `dr`, dz, dτ̂_d = `d_tau_d_hat`: returns (the command, ∂τ·seed,
 /// ∂S·seed and ∂V·seed), by forward-mode dual numbers. The value part is bit-identical to
 /// [`lsm`]. Conventions where the law is not differentiable: sat(S/Δ) has slope 1/Δ for
 /// |S| ≤ Δ and 0 outside; a clipped τ axis has slope 0 (see [`super::saturate_thrust`]);
 /// the wrapping of the angle errors has slope 1.
-#[allow(clippy::too_many_arguments)]
 pub fn lsm_directional(
     model: &VehicleModel,
     gains: &LsmGains,
-    x: &Measurement,
-    r: &Reference,
-    tau_d_hat: &Vector6<f64>,
-    dx: &Measurement,
-    dr: &Reference,
-    d_tau_d_hat: &Vector6<f64>,
+    (x, r, z, tau_d_hat): (&Measurement, &Reference, &Vector6<f64>, &Vector6<f64>),
+    (dx, dr, dz, d_tau_d_hat): (&Measurement, &Reference, &Vector6<f64>, &Vector6<f64>),
 ) -> Result<(Command, CommandDerivative), PitchSingularity> {
-    Ok(law(model, gains, &Inputs::seeded(x, r, dx, dr), &join(tau_d_hat, d_tau_d_hat))?.split())
+    Ok(law(model, gains, &Inputs::seeded((x, r, z), (dx, dr, dz)), &join(tau_d_hat, d_tau_d_hat))?.split())
 }
 
 #[cfg(test)]
@@ -104,29 +108,50 @@ mod tests {
     /// Ṡ = −ε sat(S/Δ) − kS exactly; check it by finite differences along a run.
     #[test]
     fn sliding_variable_obeys_reaching_law_on_nominal_plant() {
+        reaching_law_holds(LsmGains::default());
+    }
+
+    /// E14: with integral action S = η̃̇ + Λη̃ + K_I z still follows the reaching law (z = ∫η̃).
+    #[test]
+    fn sliding_variable_with_integral_action_obeys_reaching_law() {
+        reaching_law_holds(LsmGains { integral: Some(IntegralAction::default()), ..Default::default() });
+    }
+
+    fn reaching_law_holds(gains: LsmGains) {
+        type State = nalgebra::SVector<f64, 18>;
         let model = VehicleModel::new(&Vehicle::bluerov2_heavy()).unwrap();
-        let gains = LsmGains::default();
         let r = Reference {
             eta_d: Vector6::new(1.0, -1.0, 0.5, 0.0, 0.0, 0.3),
             eta_d_dot: Vector6::zeros(),
             eta_d_ddot: Vector6::zeros(),
         };
-        let mut state =
-            PlantState::from_parts(&Vector6::new(0.0, 0.0, 0.0, 0.1, -0.1, 0.0), &Vector6::zeros());
+        // The plant's state and z = ∫η̃ (which only the law with integral action reads).
+        let parts = |x: &State| {
+            let plant: PlantState = x.fixed_rows::<12>(0).into_owned();
+            (Measurement { eta: plant.eta(), nu: plant.nu() }, plant, x.fixed_rows::<6>(12).into_owned())
+        };
+        let sliding = |x: &State| {
+            let (m, _, z) = parts(x);
+            lsm(&model, &gains, &m, &r, &z, &Vector6::zeros()).unwrap().sliding
+        };
+        let mut x = State::zeros();
+        x.fixed_rows_mut::<6>(0).copy_from(&Vector6::new(0.0, 0.0, 0.0, 0.1, -0.1, 0.0));
+        x.fixed_rows_mut::<6>(12).copy_from(&Vector6::new(0.05, -0.05, 0.02, 0.0, 0.01, -0.02));
         let mut integrator = integrator::Integrator::new(integrator::Settings::default());
         let h = 1e-4;
         for _ in 0..200 {
             // Continuous-time law: evaluate τ inside the right-hand side.
-            let f = |x: &PlantState| {
-                let m = Measurement { eta: x.eta(), nu: x.nu() };
-                let c = lsm(&model, &gains, &m, &r, &Vector6::zeros())?;
-                model.state_derivative(x, &c.tau)
+            let f = |x: &State| {
+                let (m, plant, z) = parts(x);
+                let c = lsm(&model, &gains, &m, &r, &z, &Vector6::zeros())?;
+                let mut dx = State::zeros();
+                dx.fixed_rows_mut::<12>(0).copy_from(&model.state_derivative(&plant, &c.tau)?);
+                dx.fixed_rows_mut::<6>(12).copy_from(&super::super::pose_error(&m.eta, &r.eta_d));
+                Ok::<_, PitchSingularity>(dx)
             };
-            let m0 = Measurement { eta: state.eta(), nu: state.nu() };
-            let s0 = lsm(&model, &gains, &m0, &r, &Vector6::zeros()).unwrap().sliding;
-            state = integrator.advance(f, &state, h).unwrap();
-            let m1 = Measurement { eta: state.eta(), nu: state.nu() };
-            let s1 = lsm(&model, &gains, &m1, &r, &Vector6::zeros()).unwrap().sliding;
+            let s0 = sliding(&x);
+            x = integrator.advance(f, &x, h).unwrap();
+            let s1 = sliding(&x);
             let s_mid = (s0 + s1) / 2.0;
             let law = -Vector6::from_fn(|i, _| gains.epsilon[i] * sat(s_mid[i] / gains.delta))
                 - gains.k.component_mul(&s_mid);
