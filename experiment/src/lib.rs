@@ -564,6 +564,10 @@ struct ThrusterRefs {
     /// tau[1..6] then thrust[1..8].
     outputs: Vec<u32>,
     saturated: u32,
+    /// The produced fraction α, and the controller's input it goes to (its anti-windup,
+    /// docs/model.md E14).
+    scale: [u32; 1],
+    controller_alpha: Option<[u32; 1]>,
 }
 
 struct Refs {
@@ -650,6 +654,8 @@ impl System {
                     tau_cmd: t.vrs6("tau_cmd")?,
                     outputs: [t.vrs6("tau")?, t.vrs("thrust", THRUSTERS)?].concat(),
                     saturated: t.vr("saturated")?,
+                    scale: [t.vr("scale")?],
+                    controller_alpha: controller.vr("alpha").ok().map(|vr| [vr]),
                 }),
                 None => None,
             },
@@ -770,6 +776,13 @@ impl System {
                 produced.copy_from_slice(&thruster_outputs[..6]);
                 metrics.add_thrusters(&thruster_outputs[6..], saturated);
                 calls += 3;
+                if let Some(alpha) = &refs.controller_alpha {
+                    // α reaches the controller's step, not its τ: no loop to solve.
+                    let mut scale = [1.0];
+                    fmu.get_real(&refs.scale, &mut scale).map_err(|e| fail("thrusters", e))?;
+                    self.controller.set_real(alpha, &scale).map_err(|e| fail("controller alpha", e))?;
+                    calls += 2;
+                }
             }
             plant_inputs[..6].copy_from_slice(&produced);
             plant_inputs[6..].copy_from_slice(&tau_d);

@@ -64,6 +64,14 @@ struct Cli {
     #[arg(long)]
     lsm_knows_disturbance: bool,
 
+    /// With the scenario's defaults: the scenario's tether pulls on the vehicle
+    #[arg(long, conflicts_with = "run")]
+    tether: bool,
+
+    /// With the scenario's defaults: fly on the scenario's sensors and navigation filter
+    #[arg(long, conflicts_with = "run")]
+    navigation: bool,
+
     /// Communication step h in seconds, instead of the run's
     #[arg(long, value_name = "H", value_parser = positive_seconds)]
     step: Option<f64>,
@@ -92,7 +100,7 @@ struct Cli {
     settings: Vec<(String, String, f64)>,
 
     /// Run every run of this JSON-lines file (- for stdin) and print one JSON line per run
-    #[arg(long, value_name = "FILE", conflicts_with_all = ["run", "controller", "lsm_knows_disturbance", "csv", "settings", "step", "stop"])]
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["run", "controller", "lsm_knows_disturbance", "tether", "navigation", "csv", "settings", "step", "stop"])]
     batch: Option<PathBuf>,
 
     /// Print the scenario file's runs and exit
@@ -234,6 +242,8 @@ fn run(cli: Cli) -> Result<(), String> {
         Some(key) => file.run(key)?.clone(),
         None => RunSpec {
             lsm_knows_disturbance: cli.lsm_knows_disturbance,
+            tether: cli.tether,
+            navigation: cli.navigation,
             ..RunSpec::with(cli.controller.unwrap_or(Controller::Mcsmc))
         },
     };
