@@ -326,11 +326,12 @@ fn fail(message: impl Into<String>) -> FmiError {
 ///
 /// # Safety
 /// If non-null, `ptr` must point at `n` valid elements.
+#[inline(always)]
 unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> FmiResult<&'a [T]> {
     if n == 0 {
         Ok(&[])
     } else if ptr.is_null() {
-        Err(fail(format!("{what} is a null pointer with {n} elements")))
+        Err(null_array(what, n))
     } else {
         Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
     }
@@ -338,14 +339,22 @@ unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> FmiResult<&'a [T]
 
 /// # Safety
 /// As [`slice`], for writable memory.
+#[inline(always)]
 unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> FmiResult<&'a mut [T]> {
     if n == 0 {
         Ok(&mut [])
     } else if ptr.is_null() {
-        Err(fail(format!("{what} is a null pointer with {n} elements")))
+        Err(null_array(what, n))
     } else {
         Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
     }
+}
+
+/// Why [`slice`] refused, formed out of line: a correct master never gets here.
+#[cold]
+#[inline(never)]
+fn null_array(what: &str, n: usize) -> FmiError {
+    fail(format!("{what} is a null pointer with {n} elements"))
 }
 
 /// # Safety

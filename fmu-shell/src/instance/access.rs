@@ -40,10 +40,29 @@ fn call_key(base: BaseType, write: bool, initialized: bool) -> u8 {
 /// One more than the largest [`call_key`].
 pub(super) const CALL_KEYS: usize = 17;
 
-/// `a == b` for the short lists masters pass, without a call to memcmp.
+/// `a == b` for the short lists masters pass, without a call to memcmp: eight references
+/// at a time, the last eight (which may overlap the ones before) closing the comparison.
 #[inline(always)]
 fn same_references(a: &[u32], b: &[u32]) -> bool {
-    a.len() == b.len() && a.iter().zip(b).fold(0, |differ, (x, y)| differ | (x ^ y)) == 0
+    if a.len() != b.len() {
+        return false;
+    }
+    #[inline(always)]
+    fn differ<const N: usize>(x: &[u32; N], y: &[u32; N]) -> [u32; N] {
+        std::array::from_fn(|i| x[i] ^ y[i])
+    }
+    match (a.last_chunk::<8>(), b.last_chunk::<8>()) {
+        (Some(a_last), Some(b_last)) => {
+            let mut any = differ(a_last, b_last);
+            for (x, y) in a.as_chunks::<8>().0.iter().zip(b.as_chunks::<8>().0) {
+                for (any, d) in any.iter_mut().zip(differ(x, y)) {
+                    *any |= d;
+                }
+            }
+            any.iter().fold(0, |all, &d| all | d) == 0
+        }
+        _ => a.iter().zip(b).fold(0, |any, (x, y)| any | (x ^ y)) == 0,
+    }
 }
 
 impl<M: Model> Instance<M> {
@@ -291,5 +310,26 @@ impl<M: Model> Instance<M> {
         self.require(if write { Call::SetString } else { Call::GetString })?;
         self.check_references(vrs, BaseType::String, write)?;
         Ok(Status::Ok)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::same_references;
+
+    #[test]
+    fn same_references_tells_a_difference_anywhere() {
+        for n in 0..40u32 {
+            let a: Vec<u32> = (0..n).map(|i| 3 * i + 1).collect();
+            assert!(same_references(&a, &a.clone()), "{n}");
+            for at in 0..n as usize {
+                let mut b = a.clone();
+                b[at] ^= 1 << (at % 32);
+                assert!(!same_references(&a, &b), "{n} at {at}");
+            }
+            let mut longer = a.clone();
+            longer.push(0);
+            assert!(!same_references(&a, &longer), "{n}");
+        }
     }
 }

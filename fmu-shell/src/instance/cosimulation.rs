@@ -43,7 +43,8 @@ impl<M: Model> Instance<M> {
     /// The arguments of a step, checked; the time it ends at.
     #[inline]
     fn check_step(&self, t: f64, h: f64) -> FmiResult<f64> {
-        if !t.is_finite() || !h.is_finite() || h <= 0.0 {
+        // Comparisons that NaN fails: t finite, 0 < h < inf (one branch each).
+        if !(t.abs() < f64::INFINITY && h > 0.0 && h < f64::INFINITY) {
             return Err(error(format!(
                 "communication step must be finite and > 0 at a finite time, got t = {t}, h = {h}"
             )));
@@ -63,7 +64,7 @@ impl<M: Model> Instance<M> {
                 )));
             }
         }
-        if !end.is_finite() {
+        if !(end < f64::INFINITY) {
             return Err(error(format!(
                 "the step from t = {t} by {h} s ends at t = {end}, beyond the finite numbers"
             )));
