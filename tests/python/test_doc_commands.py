@@ -41,6 +41,9 @@ NOT_RUN = {
     ("docs/benchmarks.md", "./scripts/run.sh cargo bench --bench plant"):
         "minutes of measurement; the derivatives bench of the same page runs the same way, CI's clippy "
         "--all-targets compiles every bench, and the smoke study of docs/studies.md runs the sweep",
+    ("docs/benchmarks.md", "./scripts/run.sh cargo run --release -p fmu-build -- --out target/cost-fmus"):
+        "minutes under valgrind; CI's clippy --all-targets compiles the master and the bare loop, and "
+        "the tests run the master",
     ("docs/benchmarks.md", "./scripts/run.sh cargo bench -p reference-fmus --bench calls"):
         "a minute of measurement; tests/python/test_reference_models.py runs the same models",
     ("docs/platforms.md", "./scripts/run.sh bash -c 'source scripts/platforms.sh"):
