@@ -268,26 +268,37 @@ fn with_component(c: usize, function: &str, f: impl FnOnce(&mut Component) -> Fm
     let component = unsafe { &mut *component };
     match catch_unwind(AssertUnwindSafe(|| f(&mut *component))) {
         Ok(Ok(s)) => s,
-        Ok(Err(failure)) => {
-            let (s, message) = failure.into_parts();
-            component.slave.logger().log(s, Category::for_status(s), &format!("{function}: {message}"));
-            s
-        }
-        Err(payload) => {
-            let message = panic_message(payload.as_ref());
-            let slave = component.slave.as_mut();
-            // Poisoning and logging run outside the guard: keep them from unwinding too.
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                slave.poison();
-                slave.logger().log(
-                    Status::Error,
-                    Category::StatusError,
-                    &format!("{function}: internal error ({message}); the instance must be reset or freed"),
-                );
-            }));
-            Status::Error
-        }
+        Ok(Err(failure)) => report_failure(component, function, failure),
+        Err(payload) => report_panic(component, function, payload),
     }
+}
+
+/// A call that failed: its message logged under its status category. Out of line, so that
+/// a call that succeeds does not pay for the frame the logging needs.
+#[cold]
+#[inline(never)]
+fn report_failure(component: &Component, function: &str, failure: FmiError) -> Status {
+    let (s, message) = failure.into_parts();
+    component.slave.logger().log(s, Category::for_status(s), &format!("{function}: {message}"));
+    s
+}
+
+/// A call that panicked: the instance marked unusable and the panic logged.
+#[cold]
+#[inline(never)]
+fn report_panic(component: &mut Component, function: &str, payload: Box<dyn Any + Send>) -> Status {
+    let message = panic_message(payload.as_ref());
+    let slave = component.slave.as_mut();
+    // Poisoning and logging run outside the guard: keep them from unwinding too.
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        slave.poison();
+        slave.logger().log(
+            Status::Error,
+            Category::StatusError,
+            &format!("{function}: internal error ({message}); the instance must be reset or freed"),
+        );
+    }));
+    Status::Error
 }
 
 /// Puts a new instance into a free slot, growing the table when every slot is taken; its
