@@ -268,26 +268,37 @@ fn with_component(c: usize, function: &str, f: impl FnOnce(&mut Component) -> Fm
     let component = unsafe { &mut *component };
     match catch_unwind(AssertUnwindSafe(|| f(&mut *component))) {
         Ok(Ok(s)) => s,
-        Ok(Err(failure)) => {
-            let (s, message) = failure.into_parts();
-            component.slave.logger().log(s, Category::for_status(s), &format!("{function}: {message}"));
-            s
-        }
-        Err(payload) => {
-            let message = panic_message(payload.as_ref());
-            let slave = component.slave.as_mut();
-            // Poisoning and logging run outside the guard: keep them from unwinding too.
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                slave.poison();
-                slave.logger().log(
-                    Status::Error,
-                    Category::StatusError,
-                    &format!("{function}: internal error ({message}); the instance must be reset or freed"),
-                );
-            }));
-            Status::Error
-        }
+        Ok(Err(failure)) => report_failure(component, function, failure),
+        Err(payload) => report_panic(component, function, payload),
     }
+}
+
+/// A call that failed: its message logged under its status category. Out of line, so that
+/// a call that succeeds does not pay for the frame the logging needs.
+#[cold]
+#[inline(never)]
+fn report_failure(component: &Component, function: &str, failure: FmiError) -> Status {
+    let (s, message) = failure.into_parts();
+    component.slave.logger().log(s, Category::for_status(s), &format!("{function}: {message}"));
+    s
+}
+
+/// A call that panicked: the instance marked unusable and the panic logged.
+#[cold]
+#[inline(never)]
+fn report_panic(component: &mut Component, function: &str, payload: Box<dyn Any + Send>) -> Status {
+    let message = panic_message(payload.as_ref());
+    let slave = component.slave.as_mut();
+    // Poisoning and logging run outside the guard: keep them from unwinding too.
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        slave.poison();
+        slave.logger().log(
+            Status::Error,
+            Category::StatusError,
+            &format!("{function}: internal error ({message}); the instance must be reset or freed"),
+        );
+    }));
+    Status::Error
 }
 
 /// Puts a new instance into a free slot, growing the table when every slot is taken; its
@@ -326,11 +337,12 @@ fn fail(message: impl Into<String>) -> FmiError {
 ///
 /// # Safety
 /// If non-null, `ptr` must point at `n` valid elements.
+#[inline(always)]
 unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> FmiResult<&'a [T]> {
     if n == 0 {
         Ok(&[])
     } else if ptr.is_null() {
-        Err(fail(format!("{what} is a null pointer with {n} elements")))
+        Err(null_array(what, n))
     } else {
         Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
     }
@@ -338,14 +350,22 @@ unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> FmiResult<&'a [T]
 
 /// # Safety
 /// As [`slice`], for writable memory.
+#[inline(always)]
 unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> FmiResult<&'a mut [T]> {
     if n == 0 {
         Ok(&mut [])
     } else if ptr.is_null() {
-        Err(fail(format!("{what} is a null pointer with {n} elements")))
+        Err(null_array(what, n))
     } else {
         Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
     }
+}
+
+/// Why [`slice`] refused, formed out of line: a correct master never gets here.
+#[cold]
+#[inline(never)]
+fn null_array(what: &str, n: usize) -> FmiError {
+    fail(format!("{what} is a null pointer with {n} elements"))
 }
 
 /// # Safety
