@@ -7,6 +7,9 @@
     design = "sobol"                # "sobol", "lhs" (Latin hypercube) or "random"
     stop_time = 40.0                # optional: the scenario's otherwise
     step = 0.0005                   # optional: the scenario's otherwise
+    tether = true                   # optional: the scenario's tether pulls on the vehicle
+    fixed = { "controller.integral" = 1 }   # optional: COMPONENT.NAME = value in every run
+                                    # (COMPONENT "mcsmc" or "lsm": in that controller's runs)
 
     [vary.mass]                     # the plant's m times a factor; the controller keeps m
     distribution = "uniform"        # uniform (low, high), normal (mean, sd), choice (values)
@@ -40,6 +43,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 SCENARIOS = {
     "paper": ROOT / "experiment" / "scenarios" / "paper.json",
     "realistic": ROOT / "experiment" / "scenarios" / "realistic.json",
+    "physical": ROOT / "experiment" / "scenarios" / "physical.json",
 }
 DESIGNS = ("sobol", "lhs", "random")
 # A normal distribution is cut at mean ± this many standard deviations, so its extremes can
@@ -108,6 +112,7 @@ QUANTITIES = {
     "initial_y": Quantity("plant", ("eta0[2]",), "offset", "initial east position (m, offset)"),
     "initial_z": Quantity("plant", ("eta0[3]",), "offset", "initial depth (m, offset)"),
     "initial_psi": Quantity("plant", ("eta0[6]",), "offset", "initial heading (rad, offset)"),
+    "tether_length": Quantity("tether", ("length",), "value", "tether length L (m)"),
     "step": Quantity("master", ("step",), "value", "communication step h (s)"),
 }
 # Gains: "gain.<controller>.<parameter>" scales the controller's parameter, or each entry of
@@ -186,6 +191,8 @@ class Study:
     quantities: dict  # name -> (Quantity, Distribution)
     nominal: dict  # component -> {parameter: nominal value}
     description: str = ""
+    tether: bool = False
+    fixed: dict = dataclasses.field(default_factory=dict)  # component -> {parameter: value}
     values: np.ndarray = None  # samples x quantities
 
     @property
@@ -210,6 +217,12 @@ class Study:
         """What the Rust master's batch mode reads for run `run`."""
         sample, controller = self.sample_of(run)
         parameters = {}
+        for component, values in self.fixed.items():
+            if component in self.controllers:  # that controller's own: its runs only
+                if component != controller:
+                    continue
+                component = "controller"
+            parameters.setdefault(component, {}).update(values)
         step = self.step
         for i, (name, (quantity, _)) in enumerate(self.quantities.items()):
             value = float(self.values[sample, i])
@@ -226,8 +239,11 @@ class Study:
                 if quantity.how == "factor" and base == 0.0:
                     continue  # a zero stays zero: leave it out of the run and its command
                 target[parameter] = {"factor": base * value, "offset": base + value, "value": value}[quantity.how]
-        return {"run": run, "controller": controller, "step": step, "stop": self.stop_time,
+        line = {"run": run, "controller": controller, "step": step, "stop": self.stop_time,
                 "parameters": parameters}
+        if self.tether:
+            line["tether"] = True
+        return line
 
     def fingerprint(self):
         """Changes with anything that changes a run: resuming into another study is refused."""
@@ -239,6 +255,8 @@ class Study:
         line = self.run_line(run)
         words = [str(master), "--fmus", str(fmus), "--scenario", str(self.scenario_path),
                  "--controller", line["controller"], "--step", repr(line["step"]), "--stop", repr(line["stop"])]
+        if line.get("tether"):
+            words.append("--tether")
         for component, parameters in line["parameters"].items():
             for name, value in parameters.items():
                 words += ["--set", f"{component}.{name}={value!r}"]
@@ -294,6 +312,8 @@ def _quantity(name, scenario, path, text):
         quantity = QUANTITIES[name]
         if quantity.component == "current" and "current" not in scenario.data:
             _fail(path, text, f"{name}: the scenario has no current (use the realistic scenario)", "vary", name)
+        if quantity.component == "tether" and "tether" not in scenario.data:
+            _fail(path, text, f"{name}: the scenario has no tether (use the physical scenario)", "vary", name)
         return quantity
     if name.startswith(GAIN_PREFIX) and name.count(".") == 2:
         _, controller, parameter = name.split(".")
@@ -314,7 +334,7 @@ def fmu_names(scenario):
     """The FMUs a scenario's loop is made of (file names without .fmu)."""
     data = scenario.data
     names = {"RovPlant", "Trajectory", "Disturbance"} | {c["fmu"] for c in data["controllers"].values()}
-    return sorted(names | {data[c]["fmu"] for c in ("thrusters", "current") if c in data})
+    return sorted(names | {data[c]["fmu"] for c in ("thrusters", "current", "tether") if c in data})
 
 
 def _nominal(scenario, fmus):
@@ -329,6 +349,9 @@ def _nominal(scenario, fmus):
     if "current" in data:
         variables["current"] = model_variables(fmus / f"{data['current']['fmu']}.fmu")
         nominal["current"] = {**{n: v[0] for n, v in variables["current"].items()}, **data["current"]["parameters"]}
+    if "tether" in data:
+        variables["tether"] = model_variables(fmus / f"{data['tether']['fmu']}.fmu")
+        nominal["tether"] = {**{n: v[0] for n, v in variables["tether"].items()}, **data["tether"]["parameters"]}
     for controller, setup in data["controllers"].items():
         variables[controller] = model_variables(fmus / f"{setup['fmu']}.fmu")
         nominal[controller] = {**{n: v[0] for n, v in variables[controller].items()},
@@ -336,7 +359,10 @@ def _nominal(scenario, fmus):
     return nominal, variables
 
 
-TOP_LEVEL = {"scenario", "controllers", "samples", "seed", "design", "stop_time", "step", "vary", "description"}
+TOP_LEVEL = {"scenario", "controllers", "samples", "seed", "design", "stop_time", "step", "vary", "description",
+             "tether", "fixed"}
+# What `fixed` may set: the loop's components a batch line takes parameters for.
+FIXED_COMPONENTS = ("plant", "controller", "trajectory", "disturbance", "thrusters", "current", "tether")
 
 
 def load(path, fmus):
@@ -399,8 +425,25 @@ def load(path, fmus):
         _check_bounds(name, quantity, distribution, nominal, variables, scenario, stop_time, path, text)
         quantities[name] = (quantity, distribution)
 
+    tether = data.get("tether", False)
+    if not isinstance(tether, bool):
+        _fail(path, text, f"tether must be true or false, got {tether!r}", "", "tether")
+    if tether and "tether" not in scenario.data:
+        _fail(path, text, "tether = true, but the scenario has no tether", "", "tether")
+    fixed = {}
+    if not isinstance(data.get("fixed", {}), dict):
+        _fail(path, text, "fixed must be a table of COMPONENT.NAME = number", "", "fixed")
+    for key, value in data.get("fixed", {}).items():
+        component, _, parameter = key.partition(".")
+        if component not in FIXED_COMPONENTS + tuple(controllers) or not parameter:
+            _fail(path, text, f"fixed: {key!r} is not COMPONENT.NAME with COMPONENT one of "
+                              f"{', '.join(FIXED_COMPONENTS + tuple(controllers))}", "", "fixed")
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            _fail(path, text, f"fixed: {key} must be a number, got {value!r}", "", "fixed")
+        fixed.setdefault(component, {})[parameter] = float(value)
+
     study = Study(path, scenario_path, scenario, controllers, samples, seed, design, stop_time, step,
-                  quantities, nominal, description=str(data.get("description", "")))
+                  quantities, nominal, description=str(data.get("description", "")), tether=tether, fixed=fixed)
     study.values = draw(study)
     return study
 
