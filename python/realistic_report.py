@@ -436,7 +436,8 @@ def main():
     for key, run in realistic.runs.items():
         print(f"running {key}", flush=True)
         runs[key] = rust.run(args.out / f"{key}.csv", "--run", key)
-        on = disturbance_label(run.disturbance) + (", on estimates" if run.navigation else "")
+        on = (disturbance_label(run.disturbance) + (", on estimates" if run.navigation else "")
+              + (", tethered, varying current" if run.tether else ""))
         runs[key].update(label=f"{run.controller_name}{on}, {run.vehicle} with thrusters, h = {scenario.format_step(run.step)}",
                          controller_name=run.controller_name)
     limits = thrust_limits(args.fmus, realistic.data["thrusters"])

@@ -63,6 +63,10 @@ fn list_runs_prints_the_scenario_file_runs() {
             "realistic_current_lsm",
             "realistic_nav_mcsmc",
             "realistic_nav_lsm",
+            "realistic_mcsmc_no_roll",
+            "realistic_lsm_no_roll",
+            "realistic_lsm_no_roll_offset",
+            "realistic_lsm_no_roll_wave",
             "realistic_tether_mcsmc",
             "realistic_tether_lsm"
         ]
