@@ -1,6 +1,6 @@
 """Monte-Carlo study files (TOML): what is varied, how it is sampled, and the runs it makes.
 
-    scenario = "paper"              # "paper", "realistic" or a scenario file's path
+    scenario = "paper"              # "paper", "realistic", "physical" or a file's path
     controllers = ["mcsmc", "lsm"]
     samples = 200                   # N; every sample runs with every controller
     seed = 1
@@ -384,7 +384,7 @@ def load(path, fmus):
     name = data["scenario"]
     scenario_path = SCENARIOS.get(name) or (path.parent / name).resolve()
     if not scenario_path.exists():
-        _fail(path, text, f"no scenario {name!r} (paper, realistic or a file)", "", "scenario")
+        _fail(path, text, f"no scenario {name!r} (paper, realistic, physical or a file)", "", "scenario")
     scenario = scenario_file.Scenario.load(scenario_path)
     missing = [name for name in fmu_names(scenario) if not (fmus / f"{name}.fmu").exists()]
     if missing:
