@@ -104,9 +104,13 @@ FOREIGN_MASTERS = {
 }
 # Under qemu every instruction is emulated: there, the paper's runs at h = 0.1 s (the
 # divergent MCSMC ones, whose divergence time hangs on the last bit, among them; the one on
-# BlueROV2 Heavy cut to 5 s) and every realistic run (on the true state and on estimates).
+# BlueROV2 Heavy cut to 5 s) and the realistic runs (on the true state, on estimates and
+# tethered).
 # Under Wine, every run in full.
 QEMU_PAPER_RUNS = [("lsm_0.1", []), ("lsm_rexrov_0.1", []), ("mcsmc_rexrov_0.1", []), ("mcsmc_0.1", ["--stop", "5"])]
+# The runs that take eq. 20's roll moment apart are realistic_{mcsmc,lsm} with other
+# disturbance parameters, the same FMUs and loop: under qemu, they are left to Wine.
+QEMU_SKIPS = ("_no_roll",)
 
 
 @pytest.mark.parametrize("platform", list(FOREIGN_MASTERS))
@@ -132,6 +136,8 @@ def test_experiment_on_another_platform_gives_this_machines_results_bit_for_bit(
     scenario_file = ROOT / "experiment" / "scenarios" / f"{scenario_name}.json"
     keys = run_keys(native_master, scenario_file)
     assert len(keys) == {"paper": 7, "realistic": 12}[scenario_name]
+    if platform == "aarch64-linux":
+        keys = [k for k in keys if not any(skip in k for skip in QEMU_SKIPS)]
     runs = QEMU_PAPER_RUNS if platform == "aarch64-linux" and scenario_name == "paper" else [(k, []) for k in keys]
     for key, options in runs:
         results, csvs = [], []
