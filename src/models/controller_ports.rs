@@ -181,8 +181,7 @@ impl IntegralPorts {
         z: &Vector6<f64>,
         (tau, tau_max): (&Vector6<f64>, &Vector6<f64>),
     ) -> (Vector6<f64>, [bool; 6]) {
-        let error = pose_error(&values.vec6(common.eta), &values.vec6(common.eta_d));
-        let limited = command_limited(tau, tau_max, values.real(self.alpha));
+        let (error, limited) = self.error_and_limit(common, values, tau, tau_max);
         (action.rate(z, &error, limited), action.integrating(z, &error, limited))
     }
 
@@ -196,8 +195,20 @@ impl IntegralPorts {
         (tau, tau_max): (&Vector6<f64>, &Vector6<f64>),
         h: f64,
     ) -> Vector6<f64> {
+        let (error, limited) = self.error_and_limit(common, values, tau, tau_max);
+        action.advance(z, &error, limited, h)
+    }
+
+    /// η̃ at the current inputs, and whether the command is limited (E14).
+    fn error_and_limit(
+        &self,
+        common: &ControllerPorts,
+        values: &Values,
+        tau: &Vector6<f64>,
+        tau_max: &Vector6<f64>,
+    ) -> (Vector6<f64>, bool) {
         let error = pose_error(&values.vec6(common.eta), &values.vec6(common.eta_d));
-        action.advance(z, &error, command_limited(tau, tau_max, values.real(self.alpha)), h)
+        (error, command_limited(tau, tau_max, values.real(self.alpha)))
     }
 
     /// d(ż) along a seed: dη̃ on the axes that integrate (the wrapping has slope 1).
