@@ -171,44 +171,47 @@ impl IntegralPorts {
         })
     }
 
-    /// E14's ż at the current inputs, for a command `tau` (clipped at `tau_max`); with the
-    /// mask of the axes that integrate.
+    /// E14's ż at the current inputs, with the mask of the axes that integrate. `tau` gives
+    /// the law's command (clipped at `tau_max`); it is evaluated only if a limit is set.
     pub fn rate(
         &self,
         action: &IntegralAction,
         common: &ControllerPorts,
         values: &Values,
         z: &Vector6<f64>,
-        (tau, tau_max): (&Vector6<f64>, &Vector6<f64>),
-    ) -> (Vector6<f64>, [bool; 6]) {
-        let (error, limited) = self.error_and_limit(common, values, tau, tau_max);
-        (action.rate(z, &error, limited), action.integrating(z, &error, limited))
+        (tau, tau_max): (impl FnOnce() -> Result<Vector6<f64>, String>, &Vector6<f64>),
+    ) -> Result<(Vector6<f64>, [bool; 6]), String> {
+        let (error, limited) = self.error_and_limit(common, values, tau, tau_max)?;
+        Ok((action.rate(z, &error, limited), action.integrating(z, &error, limited)))
     }
 
-    /// E14 over a step h with the inputs held.
+    /// E14 over a step h with the inputs held; `tau` as in [`Self::rate`].
     pub fn advance(
         &self,
         action: &IntegralAction,
         common: &ControllerPorts,
         values: &Values,
         z: &Vector6<f64>,
-        (tau, tau_max): (&Vector6<f64>, &Vector6<f64>),
+        (tau, tau_max): (impl FnOnce() -> Result<Vector6<f64>, String>, &Vector6<f64>),
         h: f64,
-    ) -> Vector6<f64> {
-        let (error, limited) = self.error_and_limit(common, values, tau, tau_max);
-        action.advance(z, &error, limited, h)
+    ) -> Result<Vector6<f64>, String> {
+        let (error, limited) = self.error_and_limit(common, values, tau, tau_max)?;
+        Ok(action.advance(z, &error, limited, h))
     }
 
-    /// η̃ at the current inputs, and whether the command is limited (E14).
+    /// η̃ at the current inputs, and whether the command is limited (E14). Without a
+    /// `tau_max` only α can limit it, and the law is not evaluated.
     fn error_and_limit(
         &self,
         common: &ControllerPorts,
         values: &Values,
-        tau: &Vector6<f64>,
+        tau: impl FnOnce() -> Result<Vector6<f64>, String>,
         tau_max: &Vector6<f64>,
-    ) -> (Vector6<f64>, bool) {
+    ) -> Result<(Vector6<f64>, bool), String> {
         let error = pose_error(&values.vec6(common.eta), &values.vec6(common.eta_d));
-        (error, command_limited(tau, tau_max, values.real(self.alpha)))
+        let alpha = values.real(self.alpha);
+        let command = if tau_max.iter().any(|&m| m > 0.0) { tau()? } else { Vector6::zeros() };
+        Ok((error, command_limited(&command, tau_max, alpha)))
     }
 
     /// d(ż) along a seed: dη̃ on the axes that integrate (the wrapping has slope 1).

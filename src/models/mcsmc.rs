@@ -117,8 +117,8 @@ impl Model for Mcsmc {
     /// E14: z advances with the error and the command at the step's start.
     fn step(&mut self, p: &Ports, values: &Values, _time: f64, h: f64) -> Result<(), String> {
         if let Some(action) = &self.gains.integral {
-            let tau = self.command(p, values)?.tau;
-            self.z = p.integral.advance(action, &p.common, values, &self.z, (&tau, &self.gains.tau_max), h);
+            let tau = || Ok(self.command(p, values)?.tau);
+            self.z = p.integral.advance(action, &p.common, values, &self.z, (tau, &self.gains.tau_max), h)?;
         }
         Ok(())
     }
@@ -184,8 +184,8 @@ impl Mcsmc {
     fn integral_rate(&self, p: &Ports, values: &Values) -> Result<(Vector6<f64>, [bool; 6]), String> {
         match &self.gains.integral {
             Some(action) => {
-                let tau = self.command(p, values)?.tau;
-                Ok(p.integral.rate(action, &p.common, values, &self.z, (&tau, &self.gains.tau_max)))
+                let tau = || Ok(self.command(p, values)?.tau);
+                p.integral.rate(action, &p.common, values, &self.z, (tau, &self.gains.tau_max))
             }
             None => Ok((Vector6::zeros(), [false; 6])),
         }
