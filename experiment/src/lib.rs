@@ -721,6 +721,10 @@ impl System {
         let mut calls = 0u64;
         let mut diverged = None;
         let fail = |what: &str, e: String| format!("{what}: {e}");
+        let optional = self.thrusters.is_some()
+            || self.current.is_some()
+            || self.tether.is_some()
+            || self.navigation.is_some();
         let mut k = 0u64;
         while k <= steps {
             let t = k as f64 * h;
@@ -809,17 +813,15 @@ impl System {
             }
             calls += 3;
             metrics.add(t, &state, &reference, &tau);
-            let (eta_hat, nu_hat): ([f64; 6], [f64; 6]) =
-                (estimate[..6].try_into().expect("six"), estimate[6..12].try_into().expect("six"));
+            let six = |a: &[f64]| -> [f64; 6] { a[..6].try_into().expect("six values") };
             if let Some(acc) = &mut estimation {
-                acc.add(t, &state, &eta_hat, &nu_hat, &estimate[12..]);
+                acc.add(t, &state, &six(&estimate[..6]), &six(&estimate[6..12]), &estimate[12..]);
             }
             if (k as usize).is_multiple_of(scenario.log_every) {
                 self.controller
                     .get_real(&self.refs.controller_monitor, &mut monitor)
                     .map_err(|e| fail("controller", e))?;
                 calls += 1;
-                let six = |a: &[f64]| -> [f64; 6] { a[..6].try_into().expect("six values") };
                 rows.push(Row {
                     time: t,
                     eta: six(&state[..6]),
@@ -836,8 +838,8 @@ impl System {
                     }),
                     current: self.current.is_some().then_some(v_c),
                     estimate: self.navigation.is_some().then(|| EstimateRow {
-                        eta_hat,
-                        nu_hat,
+                        eta_hat: six(&estimate[..6]),
+                        nu_hat: six(&estimate[6..12]),
                         p_diag: estimate[12..].try_into().expect("the covariance diagonal"),
                     }),
                     tether: self.tether.is_some().then(|| TetherRow {
@@ -861,26 +863,13 @@ impl System {
                     break;
                 }
             }
-            let others = [
-                ("controller", Some(&mut self.controller)),
-                ("trajectory", Some(&mut self.trajectory)),
-                ("disturbance", Some(&mut self.disturbance)),
-                ("thrusters", self.thrusters.as_mut()),
-                ("current", self.current.as_mut()),
-                ("tether", self.tether.as_mut().map(|t| &mut t.fmu)),
-            ];
-            let (sensors, filter) = match self.navigation.as_mut() {
-                Some(n) => (Some(&mut n.sensors), Some(&mut n.filter)),
-                None => (None, None),
-            };
-            let others = others.into_iter().chain([("sensors", sensors), ("navigation", filter)]);
-            for (name, fmu) in others {
-                if let Some(fmu) = fmu {
-                    fmu.do_step(t, h).map_err(|e| fail(name, e))?;
-                    calls += 1;
-                }
+            self.controller.do_step(t, h).map_err(|e| fail("controller", e))?;
+            self.trajectory.do_step(t, h).map_err(|e| fail("trajectory", e))?;
+            self.disturbance.do_step(t, h).map_err(|e| fail("disturbance", e))?;
+            calls += 4;
+            if optional {
+                calls += self.step_optional(t, h)?;
             }
-            calls += 1;
             k += 1;
         }
         Ok(RunResult {
@@ -892,6 +881,31 @@ impl System {
             fmu_calls: calls,
             wall_seconds: started.elapsed().as_secs_f64(),
         })
+    }
+}
+
+impl System {
+    /// Steps the loop's optional FMUs from t; how many calls that took.
+    fn step_optional(&mut self, t: f64, h: f64) -> Result<u64, String> {
+        let (sensors, filter) = match self.navigation.as_mut() {
+            Some(n) => (Some(&mut n.sensors), Some(&mut n.filter)),
+            None => (None, None),
+        };
+        let optional = [
+            ("thrusters", self.thrusters.as_mut()),
+            ("current", self.current.as_mut()),
+            ("tether", self.tether.as_mut().map(|t| &mut t.fmu)),
+            ("sensors", sensors),
+            ("navigation", filter),
+        ];
+        let mut calls = 0;
+        for (name, fmu) in optional {
+            if let Some(fmu) = fmu {
+                fmu.do_step(t, h).map_err(|e| format!("{name}: {e}"))?;
+                calls += 1;
+            }
+        }
+        Ok(calls)
     }
 }
 
