@@ -203,16 +203,26 @@ impl Model for RovPlant {
     fn step(&mut self, p: &Ports, values: &Values, _time: f64, h: f64) -> Result<(), String> {
         let (tau, v_c) = (total_force(p, values), values.vec3(p.v_c));
         let vehicle = &self.vehicle;
-        // Integrate on a copy: a refused step leaves the integrator's memory untouched.
+        // Integrate on a copy: a refused step leaves the integrator's memory untouched. In
+        // still water E9 is E2 (bit for bit), whose right-hand side skips the current.
         let mut integrator = self.integrator.clone();
-        let next = integrator
-            .advance(|x: &PlantState| vehicle.state_derivative_in_current(x, &tau, &v_c), &self.state, h)
-            .map_err(|failure| failure.to_string())?;
+        let next = if v_c == nalgebra::Vector3::zeros() {
+            integrator.advance(|x: &PlantState| vehicle.state_derivative(x, &tau), &self.state, h)
+        } else {
+            integrator.advance(
+                |x: &PlantState| vehicle.state_derivative_in_current(x, &tau, &v_c),
+                &self.state,
+                h,
+            )
+        }
+        .map_err(|failure| failure.to_string())?;
         // A smooth right-hand side (φ = r = 0) can carry θ straight through ±90° without a
         // stage landing on the singularity: moving to another interval between two of the
-        // singular pitches (−π/2 + kπ) is the crossing.
+        // singular pitches (−π/2 + kπ) is the crossing. Pitches well inside (−π/2, π/2)
+        // are both on the first interval.
         let (theta_start, theta_end) = (self.state[4], next[4]);
-        if pitch_branch(theta_start) != pitch_branch(theta_end) {
+        let both_level = theta_start.abs() < 1.5 && theta_end.abs() < 1.5;
+        if !both_level && pitch_branch(theta_start) != pitch_branch(theta_end) {
             return Err(format!(
                 "pitch θ crosses ±90° during the step ({theta_start:.6} -> {theta_end:.6} rad), where the Euler angles of E1 are singular"
             ));
