@@ -61,7 +61,14 @@ fn same_references(a: &[u32], b: &[u32]) -> bool {
             }
             any.iter().fold(0, |all, &d| all | d) == 0
         }
-        _ => a.iter().zip(b).fold(0, |any, (x, y)| any | (x ^ y)) == 0,
+        // Four to seven: the first four and the last four, which overlap.
+        _ => match (a.first_chunk::<4>(), b.first_chunk::<4>(), a.last_chunk::<4>(), b.last_chunk::<4>()) {
+            (Some(a_first), Some(b_first), Some(a_last), Some(b_last)) => {
+                let (first, last) = (differ(a_first, b_first), differ(a_last, b_last));
+                first.iter().zip(&last).fold(0, |all, (&f, &l)| all | f | l) == 0
+            }
+            _ => a.iter().zip(b).fold(0, |any, (x, y)| any | (x ^ y)) == 0,
+        },
     }
 }
 
