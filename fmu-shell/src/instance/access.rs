@@ -14,7 +14,15 @@ pub(super) struct CheckedReferences {
     key: u8,
     vrs: Vec<u32>,
     touches: Touches,
+    /// The list as runs of consecutive references (first, length), when it is two to
+    /// [`MAX_BLOCKS`] of them (a master passing several ports at once): the values then
+    /// move as slices. Empty otherwise.
+    blocks: Vec<(u32, u32)>,
 }
+
+/// The most runs a reference list is copied by ([`CheckedReferences::blocks`]); a list of
+/// more is copied one value at a time.
+const MAX_BLOCKS: usize = 4;
 
 /// What a checked reference list contains.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -126,6 +134,18 @@ impl<M: Model> Instance<M> {
         slot.vrs.clear();
         slot.vrs.extend_from_slice(vrs);
         slot.touches = touches;
+        slot.blocks.clear();
+        if touches.run.is_none() {
+            for &vr in vrs {
+                match slot.blocks.last_mut() {
+                    Some((first, len)) if *first + *len == vr => *len += 1,
+                    _ => slot.blocks.push((vr, 1)),
+                }
+            }
+            if slot.blocks.len() > MAX_BLOCKS {
+                slot.blocks.clear();
+            }
+        }
         self.last_checked[key as usize] = i as u8;
         self.next_checked = (i + 1) % self.checked.len();
         Ok(touches)
@@ -193,9 +213,50 @@ impl<M: Model> Instance<M> {
             Some(first) => {
                 out.copy_from_slice(&self.values.as_slice()[first as usize..first as usize + out.len()])
             }
-            None => self.copy_out(vrs, touches, out, |x| x),
+            None => {
+                if !self.copy_blocks_out(BaseType::Real, out) {
+                    self.copy_out(vrs, touches, out, |x| x);
+                }
+            }
         }
         Ok(Status::Ok)
+    }
+
+    /// The runs of the reference list that passed the checks last for this kind of call
+    /// ([`CheckedReferences::blocks`]); empty for a list of one run or of many.
+    fn checked_blocks(&self, base: BaseType, write: bool) -> &[(u32, u32)] {
+        let initialized = !matches!(self.state, State::Instantiated | State::InitializationMode);
+        let key = call_key(base, write, initialized);
+        &self.checked[self.last_checked[key as usize] as usize].blocks
+    }
+
+    /// Copies the values of the list just checked into `out`, a slice per run; false if the
+    /// list is not a few runs.
+    #[inline(never)]
+    fn copy_blocks_out(&self, base: BaseType, mut out: &mut [f64]) -> bool {
+        let blocks = self.checked_blocks(base, false);
+        let store = self.values.as_slice();
+        for &(first, len) in blocks {
+            let (head, rest) = out.split_at_mut(len as usize);
+            head.copy_from_slice(&store[first as usize..(first + len) as usize]);
+            out = rest;
+        }
+        !blocks.is_empty()
+    }
+
+    /// As [`Self::copy_blocks_out`], from `values` into the store.
+    #[inline(never)]
+    fn copy_blocks_in(&mut self, base: BaseType, mut values: &[f64]) -> bool {
+        let initialized = !matches!(self.state, State::Instantiated | State::InitializationMode);
+        let key = call_key(base, true, initialized);
+        let blocks = &self.checked[self.last_checked[key as usize] as usize].blocks;
+        let store = self.values.as_mut_slice();
+        for &(first, len) in blocks {
+            let (head, rest) = values.split_at(len as usize);
+            store[first as usize..(first + len) as usize].copy_from_slice(head);
+            values = rest;
+        }
+        !blocks.is_empty()
     }
 
     pub(super) fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> FmiResult {
@@ -258,7 +319,16 @@ impl<M: Model> Instance<M> {
                 }
                 self.outputs_stale();
             }
-            None => self.store(vrs, touches, values.iter().copied()),
+            None => {
+                if self.copy_blocks_in(BaseType::Real, values) {
+                    if touches.parameter {
+                        self.model = None;
+                    }
+                    self.outputs_stale();
+                } else {
+                    self.store(vrs, touches, values.iter().copied());
+                }
+            }
         }
         Ok(Status::Ok)
     }
