@@ -222,19 +222,17 @@ impl<M: Model> Instance<M> {
         Ok(Status::Ok)
     }
 
-    /// The runs of the reference list that passed the checks last for this kind of call
-    /// ([`CheckedReferences::blocks`]); empty for a list of one run or of many.
-    fn checked_blocks(&self, base: BaseType, write: bool) -> &[(u32, u32)] {
+    /// The slot of the reference list that passed the checks last for this kind of call.
+    fn checked_slot(&self, base: BaseType, write: bool) -> usize {
         let initialized = !matches!(self.state, State::Instantiated | State::InitializationMode);
-        let key = call_key(base, write, initialized);
-        &self.checked[self.last_checked[key as usize] as usize].blocks
+        self.last_checked[call_key(base, write, initialized) as usize] as usize
     }
 
-    /// Copies the values of the list just checked into `out`, a slice per run; false if the
-    /// list is not a few runs.
+    /// Copies the values of the list just checked into `out`, a slice per run
+    /// ([`CheckedReferences::blocks`]); false if the list is not a few runs.
     #[inline(never)]
     fn copy_blocks_out(&self, base: BaseType, mut out: &mut [f64]) -> bool {
-        let blocks = self.checked_blocks(base, false);
+        let blocks = &self.checked[self.checked_slot(base, false)].blocks;
         let store = self.values.as_slice();
         for &(first, len) in blocks {
             let (head, rest) = out.split_at_mut(len as usize);
@@ -247,9 +245,7 @@ impl<M: Model> Instance<M> {
     /// As [`Self::copy_blocks_out`], from `values` into the store.
     #[inline(never)]
     fn copy_blocks_in(&mut self, base: BaseType, mut values: &[f64]) -> bool {
-        let initialized = !matches!(self.state, State::Instantiated | State::InitializationMode);
-        let key = call_key(base, true, initialized);
-        let blocks = &self.checked[self.last_checked[key as usize] as usize].blocks;
+        let blocks = &self.checked[self.checked_slot(base, true)].blocks;
         let store = self.values.as_mut_slice();
         for &(first, len) in blocks {
             let (head, rest) = values.split_at(len as usize);
